@@ -35,5 +35,11 @@ check: need-deps
 demo: need-deps
 	tests/demo/run
 
+lint: need-deps
+	scripts/lint.sh
+
+bench: need-deps
+	bench/run
+
 clean:
 	rm -rf build
