@@ -1,0 +1,42 @@
+// Pass/fail limits for a calibrated board and their evaluation.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "accelcal/result.hpp"
+#include "accelcal/vec3.hpp"
+
+namespace accelcal {
+
+struct Limits {
+    double max_offset_mg = 200.0;            // as-found 0 g offset magnitude, registers aside
+    double max_sensitivity_error_pct = 5.0;  // |sensitivity - 1|, six-position only
+    double max_noise_mg = 10.0;              // per-sample RMS noise
+    double max_residual_mg = 1.5;            // 0 g offset left after calibration
+};
+
+// A JSON object with any of: offset_mg, sensitivity_error_pct, noise_mg, residual_mg.
+// Unknown keys, non-numbers and non-positive limits are refused.
+Result<Limits> parse_limits(std::string_view json_text);
+
+struct LimitCheck {
+    std::string name;
+    double value = 0.0;
+    double limit = 0.0;
+    bool pass = false;
+};
+
+struct Measurements {
+    Vec3 offset_g{};
+    Vec3 noise_g{};
+    std::optional<Vec3> residual_g;
+    std::optional<Vec3> sensitivity;
+};
+
+std::vector<LimitCheck> check_limits(const Measurements& measured, const Limits& limits);
+bool all_pass(const std::vector<LimitCheck>& checks);
+
+}  // namespace accelcal

@@ -1,0 +1,56 @@
+// What one run measured and did, for the tty table, --json and --log.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "accelcal/limits.hpp"
+#include "accelcal/solvers.hpp"
+#include "accelcal/vec3.hpp"
+
+namespace accelcal {
+
+struct DeviceInfo {
+    std::string id;
+    std::string name;
+    std::string label;
+    std::string bus_address;  // e.g. "i2c-3/0x1c"; empty when unknown
+    std::string store_key;
+};
+
+struct FaceAverage {
+    std::string face;
+    Vec3 mean_g{};   // raw average as read, registers applied
+    Vec3 noise_g{};  // per-sample standard deviation
+    std::size_t samples = 0;
+};
+
+struct CalibrationRecord {
+    std::string procedure;
+    std::string tool_version;
+    std::string timestamp;
+    std::string serial;
+    DeviceInfo device;
+    int counts_per_g = 0;
+    Triple as_found_lsb{};
+    std::optional<Triple> as_left_lsb;
+    Vec3 as_found_offset_g{};  // 0 g offset with the as-found registers applied
+    Vec3 part_offset_g{};      // the same with the registers taken out
+    std::optional<Vec3> residual_g;
+    Vec3 noise_g{};
+    std::size_t samples_per_face = 0;
+    std::optional<SixPositionSolution> six;
+    std::optional<LeastSquaresFit> lsq;
+    std::vector<FaceAverage> faces;
+    std::vector<LimitCheck> checks;
+    std::vector<std::string> notes;
+    bool pass = false;
+};
+
+nlohmann::json to_json(const CalibrationRecord& record);
+std::string render_table(const CalibrationRecord& record);
+
+}  // namespace accelcal

@@ -1,0 +1,36 @@
+// Running mean and spread of three-axis samples (Welford's method: stable for long runs).
+#pragma once
+
+#include <cstddef>
+
+#include "accelcal/vec3.hpp"
+
+namespace accelcal {
+
+struct WindowStats {
+    Vec3 mean{};
+    Vec3 stddev{};
+    std::size_t count = 0;
+};
+
+class SampleStats {
+  public:
+    void add(const Vec3& sample);
+    std::size_t count() const { return count_; }
+    Vec3 mean() const { return mean_; }
+    Vec3 stddev() const;
+    double max_stddev() const;
+    WindowStats window() const { return {mean(), stddev(), count_}; }
+
+  private:
+    std::size_t count_ = 0;
+    Vec3 mean_{};
+    Vec3 sum_squares_{};
+};
+
+// Samples needed so that noise `sigma_g` contributes at most `target_g` at `sigmas` sigma to the
+// mean, clamped to [min_samples, max_samples].
+std::size_t samples_for_noise(double sigma_g, double target_g, double sigmas,
+                              std::size_t min_samples, std::size_t max_samples);
+
+}  // namespace accelcal

@@ -1,0 +1,49 @@
+// The contents of the calibration store's files: encoding and validation, no file access.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "accelcal/result.hpp"
+#include "accelcal/solvers.hpp"
+#include "accelcal/vec3.hpp"
+
+namespace accelcal {
+
+constexpr int store_format_version = 1;
+
+struct StoredCalibration {
+    std::string store_key;
+    std::string procedure;
+    std::string serial;
+    std::string saved_at;
+    Triple calibbias_lsb{};
+    // The part cannot hold sensitivities, so the store keeps them for the application.
+    std::optional<Vec3> sensitivity;
+};
+
+std::string encode_calibration(const StoredCalibration& calibration);
+// Refuses text that is not a store file, has another version, a bad checksum, out-of-range
+// registers, or belongs to another device than `expected_key`.
+Result<StoredCalibration> decode_calibration(std::string_view text, std::string_view expected_key);
+
+// Six-position fixture mode measures one face per command; this carries the faces between them.
+struct SixPositionState {
+    std::string store_key;
+    std::string started_at;
+    Triple as_found_lsb{};
+    int counts_per_g = 0;
+    // Per face: the average with the OFF registers taken out, its noise and sample count.
+    std::array<std::optional<Vec3>, 6> part_reading_g{};
+    std::array<Vec3, 6> noise_g{};
+    std::array<std::size_t, 6> samples{};
+};
+
+std::string encode_six_state(const SixPositionState& state);
+Result<SixPositionState> decode_six_state(std::string_view text, std::string_view expected_key);
+
+// A file name for a store key: the key with anything but [A-Za-z0-9._-] replaced.
+std::string store_file_stem(std::string_view store_key);
+
+}  // namespace accelcal

@@ -1,0 +1,45 @@
+#include "accelcal/stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace accelcal {
+
+void SampleStats::add(const Vec3& sample) {
+    ++count_;
+    for (std::size_t i = 0; i < 3; ++i) {
+        const double delta = sample[i] - mean_[i];
+        mean_[i] += delta / static_cast<double>(count_);
+        sum_squares_[i] += delta * (sample[i] - mean_[i]);
+    }
+}
+
+Vec3 SampleStats::stddev() const {
+    if (count_ < 2) {
+        return {0.0, 0.0, 0.0};
+    }
+    Vec3 out{};
+    for (std::size_t i = 0; i < 3; ++i) {
+        out[i] = std::sqrt(sum_squares_[i] / static_cast<double>(count_ - 1));
+    }
+    return out;
+}
+
+double SampleStats::max_stddev() const {
+    const Vec3 s = stddev();
+    return std::max({s[0], s[1], s[2]});
+}
+
+std::size_t samples_for_noise(double sigma_g, double target_g, double sigmas,
+                              std::size_t min_samples, std::size_t max_samples) {
+    if (!(target_g > 0.0) || !std::isfinite(sigma_g)) {
+        return max_samples;
+    }
+    const double needed = std::ceil(std::pow(sigmas * sigma_g / target_g, 2.0));
+    if (needed >= static_cast<double>(max_samples)) {
+        return max_samples;
+    }
+    return std::max(min_samples, static_cast<std::size_t>(needed));
+}
+
+}  // namespace accelcal

@@ -1,0 +1,104 @@
+#include "accelcal/stillness.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+namespace accelcal {
+
+namespace {
+
+double max_of(const Vec3& v) {
+    return std::max({v[0], v[1], v[2]});
+}
+
+}  // namespace
+
+void StillnessJudge::reset() {
+    recent_.clear();
+}
+
+StillnessVerdict StillnessJudge::judge_against(const WindowStats& older,
+                                               const WindowStats& newer) const {
+    for (Axis axis : all_axes) {
+        const std::size_t i = index(axis);
+        const double standard_error =
+            std::sqrt(older.stddev[i] * older.stddev[i] / static_cast<double>(older.count) +
+                      newer.stddev[i] * newer.stddev[i] / static_cast<double>(newer.count));
+        const double allowed = config_.agreement_sigmas * standard_error + config_.quantum_g;
+        const double moved = std::fabs(newer.mean[i] - older.mean[i]);
+        if (moved > allowed) {
+            return {false, fmt::format("moving: {} changed by {:.1f} mg, noise explains {:.1f} mg",
+                                       axis_letter(axis), moved * 1e3, allowed * 1e3)};
+        }
+    }
+    return {true, {}};
+}
+
+StillnessVerdict StillnessJudge::add_window(const WindowStats& window) {
+    const double noise = max_of(window.stddev);
+    const double gravity = norm(window.mean);
+    if (std::fabs(gravity - 1.0) > config_.gravity_tolerance_g) {
+        recent_.clear();
+        return {false, fmt::format("accelerating: |g| = {:.3f} g", gravity)};
+    }
+    if (noise > config_.max_noise_g) {
+        recent_.clear();
+        return {false, fmt::format("vibrating: noise {:.2f} mg over the limit {:.2f} mg",
+                                   noise * 1e3, config_.max_noise_g * 1e3)};
+    }
+    if (!noise_floor_ || noise < *noise_floor_) {
+        noise_floor_ = noise;
+    }
+    const double ceiling = config_.noise_growth * *noise_floor_ + config_.quantum_g;
+    if (noise > ceiling) {
+        recent_.clear();
+        return {false, fmt::format("vibrating: noise {:.2f} mg, {:.1f}x the measured floor",
+                                   noise * 1e3, noise / std::max(*noise_floor_, 1e-9))};
+    }
+    if (!recent_.empty()) {
+        // Compare with every window kept, so slow drift cannot creep through in small steps.
+        for (const WindowStats& older : recent_) {
+            StillnessVerdict verdict = judge_against(older, window);
+            if (!verdict.still) {
+                recent_.clear();
+                recent_.push_back(window);
+                return verdict;
+            }
+        }
+    }
+    recent_.push_back(window);
+    while (recent_.size() > config_.windows) {
+        recent_.pop_front();
+    }
+    if (recent_.size() < config_.windows) {
+        return {false,
+                fmt::format("settling: {} of {} quiet windows", recent_.size(), config_.windows)};
+    }
+    return {true, {}};
+}
+
+double tilt_from_face_deg(const Vec3& mean_g, const Face& face) {
+    const double magnitude = norm(mean_g);
+    if (magnitude <= 0.0) {
+        return 180.0;
+    }
+    const double cosine = std::clamp(face.sign * mean_g[index(face.axis)] / magnitude, -1.0, 1.0);
+    return std::acos(cosine) * 180.0 / std::numbers::pi;
+}
+
+std::optional<Face> detect_face(const Vec3& mean_g, const FaceDetectConfig& config) {
+    if (std::fabs(norm(mean_g) - 1.0) > config.gravity_tolerance_g) {
+        return std::nullopt;
+    }
+    for (const Face& face : all_faces) {
+        if (tilt_from_face_deg(mean_g, face) <= config.max_tilt_deg) {
+            return face;
+        }
+    }
+    return std::nullopt;
+}
+
+}  // namespace accelcal

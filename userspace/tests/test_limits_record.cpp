@@ -1,0 +1,74 @@
+#include <catch2/catch_approx.hpp>
+#include <catch2/catch_test_macros.hpp>
+#include <nlohmann/json.hpp>
+
+#include "accelcal/limits.hpp"
+#include "accelcal/record.hpp"
+
+using namespace accelcal;
+
+TEST_CASE("limits parse from JSON", "[limits]") {
+    auto limits = parse_limits(R"({"offset_mg": 100, "residual_mg": 1.25})");
+    REQUIRE(limits.ok());
+    CHECK(limits->max_offset_mg == 100.0);
+    CHECK(limits->max_residual_mg == 1.25);
+    CHECK(limits->max_noise_mg == Limits{}.max_noise_mg);
+}
+
+TEST_CASE("bad limits are refused with the reason", "[limits]") {
+    CHECK(parse_limits("{").error().message.find("not a JSON object") != std::string::npos);
+    CHECK(parse_limits("[1]").error().kind == ErrorKind::usage);
+    CHECK(parse_limits(R"({"ofset_mg": 1})").error().message.find("ofset_mg") != std::string::npos);
+    CHECK_FALSE(parse_limits(R"({"noise_mg": "5"})").ok());
+    CHECK_FALSE(parse_limits(R"({"noise_mg": -1})").ok());
+}
+
+TEST_CASE("limit checks pass and fail", "[limits]") {
+    Limits limits;
+    limits.max_residual_mg = 1.0;
+    Measurements m;
+    m.offset_g = {0.02, -0.05, 0.01};
+    m.noise_g = {0.001, 0.001, 0.002};
+    m.residual_g = Vec3{0.0003, -0.0012, 0.0};
+    auto checks = check_limits(m, limits);
+    REQUIRE(checks.size() == 3);
+    CHECK(checks[0].name == "offset_mg");
+    CHECK(checks[0].value == Catch::Approx(50.0));
+    CHECK(checks[0].pass);
+    CHECK(checks[2].name == "residual_mg");
+    CHECK_FALSE(checks[2].pass);
+    CHECK_FALSE(all_pass(checks));
+    m.residual_g = Vec3{0.0003, -0.0009, 0.0};
+    m.sensitivity = Vec3{1.01, 0.94, 1.0};
+    checks = check_limits(m, limits);
+    REQUIRE(checks.size() == 4);
+    CHECK(checks[3].value == Catch::Approx(6.0));
+    CHECK_FALSE(checks[3].pass);
+}
+
+TEST_CASE("a record renders as JSON and as a table", "[record]") {
+    CalibrationRecord r;
+    r.procedure = "flat";
+    r.tool_version = "0.1.0";
+    r.serial = "SN42";
+    r.device.name = "mma8452";
+    r.device.store_key = "i2c-3-0x1c";
+    r.counts_per_g = 1024;
+    r.as_found_lsb = {1, 2, 3};
+    r.as_left_lsb = Triple{-5, 4, -9};
+    r.as_found_offset_g = {0.01, -0.008, 0.02};
+    r.residual_g = Vec3{0.0002, -0.0004, 0.0};
+    r.faces.push_back({"+Z", {0.01, -0.008, 1.02}, {0.001, 0.001, 0.001}, 256});
+    r.checks.push_back({"residual_mg", 0.4, 1.5, true});
+    r.pass = true;
+    const nlohmann::json doc = to_json(r);
+    CHECK(doc["serial"] == "SN42");
+    CHECK(doc["as_left"]["calibbias_lsb"][2] == -9);
+    CHECK(doc["as_left"]["calibbias_mg"][2].get<double>() == Catch::Approx(-17.578125));
+    CHECK(doc["as_found"]["offset_counts"][0].get<double>() == Catch::Approx(10.24));
+    CHECK(doc["faces"][0]["samples"] == 256);
+    CHECK(doc["pass"] == true);
+    const std::string table = render_table(r);
+    CHECK(table.find("as-left register LSB") != std::string::npos);
+    CHECK(table.find("result: PASS") != std::string::npos);
+}
