@@ -1,0 +1,351 @@
+// SPDX-License-Identifier: GPL-2.0
+/*
+ * The INT1/INT2 lines of the simulated parts, seen by the host through an
+ * interrupt domain of the model's own. The chip emulates what a GPIO
+ * interrupt controller does with a real line: a level request fires while
+ * the line sits at that level (and again on unmask if it still does), an
+ * edge request fires on transitions.
+ */
+#include <linux/interrupt.h>
+#include <linux/irq.h>
+#include <linux/irqdomain.h>
+#include <linux/mutex.h>
+
+#include "mma845x_sim.h"
+
+static DEFINE_MUTEX(sim_irq_test_lock);
+
+static bool sim_pin_level_active(const struct sim_pin *pin)
+{
+	switch (pin->trigger) {
+	case IRQ_TYPE_LEVEL_HIGH:
+		return pin->level_high;
+	case IRQ_TYPE_LEVEL_LOW:
+		return !pin->level_high;
+	default:
+		return false;
+	}
+}
+
+static bool sim_pin_wants_fire(const struct sim_pin *pin)
+{
+	if (!pin->wired || !pin->virq || pin->masked)
+		return false;
+	if (pin->edge_pending)
+		return true;
+	return sim_pin_level_active(pin) && !pin->storm_hold;
+}
+
+/* Called with the part's lock held, after anything that may move a line. */
+void sim_update_lines(struct sim_part *part)
+{
+	u8 src = sim_peek_reg(part, SIM_REG_INT_SOURCE);
+	u8 route = part->regs[SIM_REG_CTRL5];
+	bool ipol = part->regs[SIM_REG_CTRL3] & SIM_CTRL3_IPOL;
+	bool powered = sim_powered(part), kick = false;
+	unsigned int i;
+
+	for (i = 0; i < SIM_PINS; i++) {
+		struct sim_pin *pin = &part->pins[i];
+		bool asserted, level, idle;
+
+		if (!pin->wired)
+			continue;
+		asserted = powered && (i == 0 ? src & route : src & ~route);
+		/*
+		 * Push-pull drives the IPOL level when asserted and the other
+		 * one at rest; open drain only pulls low, and the pull-up
+		 * supplies the high level, which looks the same to the host.
+		 * An unpowered part leaves the line to the pull-up.
+		 */
+		level = powered ? asserted == ipol : true;
+		if (level != pin->level_high) {
+			if ((level && (pin->trigger & IRQ_TYPE_EDGE_RISING)) ||
+			    (!level && (pin->trigger & IRQ_TYPE_EDGE_FALLING)))
+				pin->edge_pending = true;
+			pin->level_high = level;
+		}
+		if (!sim_pin_level_active(pin)) {
+			pin->storm_hold = false;
+			pin->storm_fires = 0;
+		}
+		idle = !asserted && sim_pin_level_active(pin);
+		if (idle && !pin->idle_active) {
+			part->counters[SIM_CNT_IRQ_IDLE_ACTIVE]++;
+			pr_warn_ratelimited("mma845x_sim %u: INT%u is active at idle: trigger type %u does not match IPOL=%d\n",
+					    part->index, i + 1, pin->trigger, ipol);
+		}
+		pin->idle_active = idle;
+		kick |= sim_pin_wants_fire(pin);
+	}
+	if (kick)
+		irq_work_queue(&part->bus->irq_work);
+}
+
+/* Called with the lock held: a reset or power cut drops latched edges. */
+void sim_clear_pin_state(struct sim_part *part)
+{
+	unsigned int i;
+
+	for (i = 0; i < SIM_PINS; i++) {
+		part->pins[i].edge_pending = false;
+		part->pins[i].storm_hold = false;
+		part->pins[i].storm_fires = 0;
+	}
+}
+
+static bool sim_storm_check(struct sim_part *part, struct sim_pin *pin)
+{
+	ktime_t now = ktime_get();
+
+	if (ktime_ms_delta(now, pin->storm_window) >= MSEC_PER_SEC) {
+		pin->storm_window = now;
+		pin->storm_fires = 0;
+	}
+	if (++pin->storm_fires <= SIM_STORM_FIRES_PER_S)
+		return false;
+	pin->storm_hold = true;
+	part->counters[SIM_CNT_IRQ_STORMS]++;
+	pr_warn_ratelimited("mma845x_sim %u: INT%u storm: held after %u fires in 1 s until the line goes inactive\n",
+			    part->index, pin->index + 1, SIM_STORM_FIRES_PER_S);
+	return true;
+}
+
+static void sim_irq_work_fn(struct irq_work *work)
+{
+	struct sim_bus *bus = container_of(work, struct sim_bus, irq_work);
+	unsigned int p, i;
+
+	for (p = 0; p < bus->num_parts; p++) {
+		struct sim_part *part = &bus->parts[p];
+
+		for (i = 0; i < SIM_PINS; i++) {
+			struct sim_pin *pin = &part->pins[i];
+			unsigned long flags;
+			bool fire;
+
+			spin_lock_irqsave(&part->lock, flags);
+			fire = sim_pin_wants_fire(pin);
+			if (fire) {
+				if (pin->edge_pending)
+					pin->edge_pending = false;
+				else if (sim_storm_check(part, pin))
+					fire = false;
+			}
+			if (fire)
+				part->counters[SIM_CNT_IRQS_INT1 + i]++;
+			spin_unlock_irqrestore(&part->lock, flags);
+			if (fire)
+				generic_handle_irq_safe(pin->virq);
+		}
+	}
+}
+
+static void sim_irq_mask(struct irq_data *d)
+{
+	struct sim_pin *pin = irq_data_get_irq_chip_data(d);
+	unsigned long flags;
+
+	spin_lock_irqsave(&pin->part->lock, flags);
+	pin->masked = true;
+	spin_unlock_irqrestore(&pin->part->lock, flags);
+}
+
+static void sim_irq_unmask(struct irq_data *d)
+{
+	struct sim_pin *pin = irq_data_get_irq_chip_data(d);
+	unsigned long flags;
+	bool kick;
+
+	spin_lock_irqsave(&pin->part->lock, flags);
+	pin->masked = false;
+	kick = sim_pin_wants_fire(pin);
+	spin_unlock_irqrestore(&pin->part->lock, flags);
+	if (kick)
+		irq_work_queue(&pin->part->bus->irq_work);
+}
+
+/* Edges are consumed when delivered; handle_edge_irq still wants an ack. */
+static void sim_irq_ack(struct irq_data *d)
+{
+}
+
+static int sim_irq_set_type(struct irq_data *d, unsigned int type)
+{
+	struct sim_pin *pin = irq_data_get_irq_chip_data(d);
+	unsigned long flags;
+
+	type &= IRQ_TYPE_SENSE_MASK;
+	if (type == IRQ_TYPE_NONE)
+		return 0;
+	if ((type & IRQ_TYPE_LEVEL_MASK) == IRQ_TYPE_LEVEL_MASK ||
+	    ((type & IRQ_TYPE_LEVEL_MASK) && (type & IRQ_TYPE_EDGE_BOTH)))
+		return -EINVAL;
+	if (type & IRQ_TYPE_LEVEL_MASK)
+		irq_set_handler_locked(d, handle_level_irq);
+	else
+		irq_set_handler_locked(d, handle_edge_irq);
+
+	spin_lock_irqsave(&pin->part->lock, flags);
+	pin->trigger = type;
+	pin->edge_pending = false;
+	pin->storm_hold = false;
+	pin->storm_fires = 0;
+	pin->idle_active = false;
+	sim_update_lines(pin->part);
+	spin_unlock_irqrestore(&pin->part->lock, flags);
+	return IRQ_SET_MASK_OK;
+}
+
+static struct irq_chip sim_irq_chip = {
+	.name = "mma845x-sim",
+	.irq_ack = sim_irq_ack,
+	.irq_mask = sim_irq_mask,
+	.irq_unmask = sim_irq_unmask,
+	.irq_set_type = sim_irq_set_type,
+};
+
+static int sim_irq_map(struct irq_domain *d, unsigned int virq,
+		       irq_hw_number_t hw)
+{
+	struct sim_bus *bus = d->host_data;
+	struct sim_pin *pin;
+
+	if (hw >= bus->num_parts * SIM_PINS)
+		return -EINVAL;
+	pin = &bus->parts[hw / SIM_PINS].pins[hw % SIM_PINS];
+	irq_set_chip_data(virq, pin);
+	irq_set_chip_and_handler(virq, &sim_irq_chip, handle_level_irq);
+	irq_set_noprobe(virq);
+	return 0;
+}
+
+static const struct irq_domain_ops sim_irq_domain_ops = {
+	.map = sim_irq_map,
+	.xlate = irq_domain_xlate_twocell,
+};
+
+int sim_irq_setup(struct sim_bus *bus)
+{
+	unsigned int p, i;
+
+	init_irq_work(&bus->irq_work, sim_irq_work_fn);
+	bus->irq_fwnode = irq_domain_alloc_named_fwnode("mma845x-sim");
+	if (!bus->irq_fwnode)
+		return -ENOMEM;
+	bus->irq_domain = irq_domain_create_linear(bus->irq_fwnode,
+						   bus->num_parts * SIM_PINS,
+						   &sim_irq_domain_ops, bus);
+	if (!bus->irq_domain) {
+		irq_domain_free_fwnode(bus->irq_fwnode);
+		bus->irq_fwnode = NULL;
+		return -ENOMEM;
+	}
+	for (p = 0; p < bus->num_parts; p++) {
+		for (i = 0; i < SIM_PINS; i++) {
+			struct sim_pin *pin = &bus->parts[p].pins[i];
+			unsigned int virq;
+
+			if (!pin->wired)
+				continue;
+			virq = irq_create_mapping(bus->irq_domain,
+						  p * SIM_PINS + i);
+			if (!virq)
+				return -ENOMEM;
+			pin->virq = virq;
+			/* the part resets to IPOL = 0: active low */
+			irq_set_irq_type(virq, IRQ_TYPE_LEVEL_LOW);
+		}
+	}
+	return 0;
+}
+
+void sim_irq_teardown(struct sim_bus *bus)
+{
+	unsigned int p, i;
+
+	mutex_lock(&sim_irq_test_lock);
+	for (p = 0; p < bus->num_parts; p++) {
+		for (i = 0; i < SIM_PINS; i++) {
+			struct sim_pin *pin = &bus->parts[p].pins[i];
+
+			if (pin->test_requested)
+				free_irq(pin->virq, pin);
+			pin->test_requested = false;
+		}
+	}
+	mutex_unlock(&sim_irq_test_lock);
+	irq_work_sync(&bus->irq_work);
+	for (p = 0; p < bus->num_parts; p++) {
+		for (i = 0; i < SIM_PINS; i++) {
+			struct sim_pin *pin = &bus->parts[p].pins[i];
+
+			if (pin->virq)
+				irq_dispose_mapping(pin->virq);
+			pin->virq = 0;
+		}
+	}
+	if (bus->irq_domain)
+		irq_domain_remove(bus->irq_domain);
+	bus->irq_domain = NULL;
+	if (bus->irq_fwnode)
+		irq_domain_free_fwnode(bus->irq_fwnode);
+	bus->irq_fwnode = NULL;
+}
+
+static irqreturn_t sim_irq_test_thread(int irq, void *data)
+{
+	struct sim_pin *pin = data;
+	unsigned long flags;
+
+	spin_lock_irqsave(&pin->part->lock, flags);
+	pin->part->counters[SIM_CNT_IRQ_TEST_HANDLED]++;
+	spin_unlock_irqrestore(&pin->part->lock, flags);
+	return IRQ_HANDLED;
+}
+
+/*
+ * The model's own stand-in for a driver: a oneshot threaded handler that
+ * only counts, so scenarios can watch the line emulation without a driver.
+ * @trigger 0 releases the lines.
+ */
+int sim_irq_test_set(struct sim_part *part, unsigned int trigger)
+{
+	unsigned int i;
+	int ret = 0;
+
+	mutex_lock(&sim_irq_test_lock);
+	for (i = 0; i < SIM_PINS; i++) {
+		struct sim_pin *pin = &part->pins[i];
+
+		if (pin->test_requested)
+			free_irq(pin->virq, pin);
+		pin->test_requested = false;
+	}
+	part->test_trigger = 0;
+	for (i = 0; trigger && i < SIM_PINS; i++) {
+		struct sim_pin *pin = &part->pins[i];
+
+		if (!pin->virq)
+			continue;
+		ret = request_threaded_irq(pin->virq, NULL, sim_irq_test_thread,
+					   IRQF_ONESHOT | trigger,
+					   "mma845x-sim-test", pin);
+		if (ret)
+			break;
+		pin->test_requested = true;
+	}
+	if (ret) {
+		for (i = 0; i < SIM_PINS; i++) {
+			struct sim_pin *pin = &part->pins[i];
+
+			if (pin->test_requested)
+				free_irq(pin->virq, pin);
+			pin->test_requested = false;
+		}
+	} else {
+		part->test_trigger = trigger;
+	}
+	mutex_unlock(&sim_irq_test_lock);
+	return ret;
+}

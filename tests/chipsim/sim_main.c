@@ -1,0 +1,526 @@
+// SPDX-License-Identifier: GPL-2.0
+/*
+ * mma845x_sim: simulated NXP MMA8451Q/8452Q/8453Q accelerometers on a
+ * virtual I2C adapter, for testing drivers without hardware. The contract
+ * with the test scenarios is tests/chipsim/INTERFACE.md.
+ */
+#include <linux/delay.h>
+#include <linux/err.h>
+#include <linux/i2c.h>
+#include <linux/kernel.h>
+#include <linux/module.h>
+#include <linux/moduleparam.h>
+#include <linux/slab.h>
+#include <linux/string.h>
+
+#include "mma845x_sim.h"
+
+static const struct sim_part_info sim_part_infos[] = {
+	{ 8451, "mma8451", 0x1a, 14, true, true },
+	{ 8452, "mma8452", 0x2a, 12, false, true },
+	{ 8453, "mma8453", 0x3a, 10, false, false },
+};
+
+const char *const sim_counter_names[SIM_CNT_NUM] = {
+	[SIM_CNT_TRANSFERS] = "transfers",
+	[SIM_CNT_BYTES_READ] = "bytes_read",
+	[SIM_CNT_BYTES_WRITTEN] = "bytes_written",
+	[SIM_CNT_IRQS_INT1] = "irqs_int1",
+	[SIM_CNT_IRQS_INT2] = "irqs_int2",
+	[SIM_CNT_ACTIVE_WRITE_VIOLATIONS] = "active_write_violations",
+	[SIM_CNT_SAMPLES_GENERATED] = "samples_generated",
+	[SIM_CNT_SAMPLES_OVERWRITTEN] = "samples_overwritten",
+	[SIM_CNT_FAULTS_INJECTED] = "faults_injected",
+	[SIM_CNT_RESETS] = "resets",
+	[SIM_CNT_POWER_CYCLES] = "power_cycles",
+	[SIM_CNT_IRQ_STORMS] = "irq_storms",
+	[SIM_CNT_IRQ_IDLE_ACTIVE] = "irq_idle_active",
+	[SIM_CNT_IRQ_TEST_HANDLED] = "irq_test_handled",
+};
+
+static int param_parts[SIM_MAX_PARTS];
+static unsigned int n_parts;
+module_param_array_named(parts, param_parts, int, &n_parts, 0444);
+MODULE_PARM_DESC(parts, "comma list of simulated parts: 8451, 8452 or 8453 (default 8451)");
+
+static int param_addrs[SIM_MAX_PARTS];
+static unsigned int n_addrs;
+module_param_array_named(addrs, param_addrs, int, &n_addrs, 0444);
+MODULE_PARM_DESC(addrs, "7-bit address per part, 0x1c or 0x1d (default 0x1c)");
+
+static int param_int_pins[SIM_MAX_PARTS];
+static unsigned int n_int_pins;
+module_param_array_named(int_pins, param_int_pins, int, &n_int_pins, 0444);
+MODULE_PARM_DESC(int_pins, "pins wired to the host per part: 0 none, 1 INT1, 2 INT2, 3 both (default 1)");
+
+static bool instantiate = true;
+module_param(instantiate, bool, 0444);
+MODULE_PARM_DESC(instantiate, "create the I2C clients (default 1); 0: adapter only");
+
+static char *client_names[SIM_MAX_PARTS];
+static unsigned int n_client_names;
+module_param_array(client_names, charp, &n_client_names, 0444);
+MODULE_PARM_DESC(client_names, "I2C id per instantiated client (default: the part's name)");
+
+#define SIM_MATRIX_LEN 9
+static char *mount_matrix[SIM_MATRIX_LEN];
+static unsigned int n_mount_matrix;
+module_param_array(mount_matrix, charp, &n_mount_matrix, 0444);
+MODULE_PARM_DESC(mount_matrix, "mount-matrix property of every client, 9 strings");
+
+static char *label;
+module_param(label, charp, 0444);
+MODULE_PARM_DESC(label, "label property of every client");
+
+static unsigned long long seed = 1;
+module_param(seed, ullong, 0444);
+MODULE_PARM_DESC(seed, "PRNG seed applied at load (default 1)");
+
+static struct sim_bus *sim_bus;
+
+static struct sim_part *sim_find_part(struct sim_bus *bus, u16 addr)
+{
+	unsigned int i;
+
+	for (i = 0; i < bus->num_parts; i++)
+		if (bus->parts[i].addr == addr)
+			return &bus->parts[i];
+	return NULL;
+}
+
+/* Decides, once per transfer, whether an injected fault hits it. */
+static int sim_fault_gate(struct sim_part *part)
+{
+	ktime_t now = ktime_get();
+	unsigned long flags;
+	s64 wait_us = 0;
+	int err = 0;
+
+	spin_lock_irqsave(&part->lock, flags);
+	part->counters[SIM_CNT_TRANSFERS]++;
+	if (ktime_before(now, part->stuck_until)) {
+		wait_us = ktime_us_delta(part->stuck_until, now);
+		err = -ETIMEDOUT;
+	} else if (part->fail_nth && --part->fail_nth == 0) {
+		err = -part->fail_errno;
+	} else if (part->fail_rate_ppm &&
+		   (u32)(sim_rng_next(&part->fault_rng) >> 32) % 1000000 <
+		   part->fail_rate_ppm) {
+		err = -part->fail_errno;
+	}
+	if (err)
+		part->counters[SIM_CNT_FAULTS_INJECTED]++;
+	spin_unlock_irqrestore(&part->lock, flags);
+	if (wait_us > 0)
+		fsleep(wait_us);
+	return err;
+}
+
+static int sim_do_msg(struct sim_part *part, struct i2c_msg *msg)
+{
+	unsigned long flags;
+	int ret = 0;
+	u16 i;
+
+	if (msg->flags & (I2C_M_TEN | I2C_M_RECV_LEN))
+		return -EOPNOTSUPP;
+
+	spin_lock_irqsave(&part->lock, flags);
+	if (!sim_powered(part) || ktime_before(ktime_get(), part->deaf_until)) {
+		ret = -ENXIO;
+		goto out;
+	}
+	if (msg->flags & I2C_M_RD) {
+		for (i = 0; i < msg->len; i++) {
+			msg->buf[i] = sim_read_reg(part, part->ptr);
+			part->ptr = sim_next_read_addr(part, part->ptr);
+		}
+		part->counters[SIM_CNT_BYTES_READ] += msg->len;
+	} else {
+		part->counters[SIM_CNT_BYTES_WRITTEN] += msg->len;
+		if (msg->len)
+			part->ptr = msg->buf[0];
+		for (i = 1; i < msg->len; i++) {
+			ret = sim_write_reg(part, part->ptr, msg->buf[i]);
+			if (ret)
+				break;
+			part->ptr++;
+		}
+	}
+	sim_update_lines(part);
+out:
+	spin_unlock_irqrestore(&part->lock, flags);
+	return ret;
+}
+
+static int sim_xfer(struct i2c_adapter *adap, struct i2c_msg *msgs, int num)
+{
+	struct sim_bus *bus = i2c_get_adapdata(adap);
+	struct sim_part *part;
+	int i, ret;
+
+	if (num < 1)
+		return -EINVAL;
+	part = sim_find_part(bus, msgs[0].addr);
+	if (!part)
+		return -ENXIO;
+	ret = sim_fault_gate(part);
+	if (ret)
+		return ret;
+	for (i = 0; i < num; i++) {
+		part = sim_find_part(bus, msgs[i].addr);
+		if (!part)
+			return -ENXIO;
+		ret = sim_do_msg(part, &msgs[i]);
+		if (ret)
+			return ret;
+	}
+	return num;
+}
+
+static u32 sim_functionality(struct i2c_adapter *adap)
+{
+	return I2C_FUNC_I2C | I2C_FUNC_SMBUS_EMUL;
+}
+
+static const struct i2c_algorithm sim_algo = {
+	.master_xfer = sim_xfer,
+	.functionality = sim_functionality,
+};
+
+/* Called with the lock held whenever a supply changes. */
+static void sim_supply_changed(struct sim_part *part, bool was_powered)
+{
+	bool powered = sim_powered(part);
+
+	if (was_powered == powered)
+		return;
+	sim_power_on_reset(part);
+	if (powered)
+		part->counters[SIM_CNT_POWER_CYCLES]++;
+	sim_update_lines(part);
+}
+
+static int sim_supply_enable(struct regulator_dev *rdev)
+{
+	struct sim_part *part = rdev_get_drvdata(rdev);
+	unsigned long flags;
+	bool was;
+
+	spin_lock_irqsave(&part->lock, flags);
+	was = sim_powered(part);
+	part->supply_on[rdev_get_id(rdev)] = true;
+	sim_supply_changed(part, was);
+	spin_unlock_irqrestore(&part->lock, flags);
+	return 0;
+}
+
+static int sim_supply_disable(struct regulator_dev *rdev)
+{
+	struct sim_part *part = rdev_get_drvdata(rdev);
+	unsigned long flags;
+	bool was;
+
+	/*
+	 * A consumer's last disable arrives with use_count 1; 0 means the
+	 * core's clean-up of unused supplies (it runs on DT systems), and an
+	 * unused supply of this board stays on.
+	 */
+	if (!rdev->use_count)
+		return 0;
+	spin_lock_irqsave(&part->lock, flags);
+	was = sim_powered(part);
+	part->supply_on[rdev_get_id(rdev)] = false;
+	sim_supply_changed(part, was);
+	spin_unlock_irqrestore(&part->lock, flags);
+	return 0;
+}
+
+static int sim_supply_is_enabled(struct regulator_dev *rdev)
+{
+	struct sim_part *part = rdev_get_drvdata(rdev);
+
+	return READ_ONCE(part->supply_on[rdev_get_id(rdev)]);
+}
+
+static const struct regulator_ops sim_supply_ops = {
+	.enable = sim_supply_enable,
+	.disable = sim_supply_disable,
+	.is_enabled = sim_supply_is_enabled,
+};
+
+static int sim_register_supplies(struct sim_bus *bus, struct sim_part *part)
+{
+	static const char *const supply[2] = { "vdd", "vddio" };
+	static const int microvolts[2] = { 3300000, 1800000 };
+	unsigned int id;
+
+	for (id = 0; id < 2; id++) {
+		struct regulator_config cfg = {};
+		struct regulator_desc *desc = &part->rdesc[id];
+		struct regulator_init_data *init = &part->rinit[id];
+
+		snprintf(part->rname[id], sizeof(part->rname[id]),
+			 "mma845x-sim.%u-%s", part->index, supply[id]);
+		desc->name = part->rname[id];
+		desc->id = id;
+		desc->ops = &sim_supply_ops;
+		desc->type = REGULATOR_VOLTAGE;
+		desc->owner = THIS_MODULE;
+		desc->n_voltages = 1;
+		desc->fixed_uV = microvolts[id];
+
+		part->rsupply[id].supply = supply[id];
+		part->rsupply[id].dev_name = part->client_name;
+		init->constraints.valid_ops_mask = REGULATOR_CHANGE_STATUS;
+		init->constraints.boot_on = 1;
+		init->num_consumer_supplies = 1;
+		init->consumer_supplies = &part->rsupply[id];
+
+		cfg.dev = bus->root;
+		cfg.init_data = init;
+		cfg.driver_data = part;
+		part->rdev[id] = regulator_register(bus->root, desc, &cfg);
+		if (IS_ERR(part->rdev[id])) {
+			int ret = PTR_ERR(part->rdev[id]);
+
+			part->rdev[id] = NULL;
+			pr_err("mma845x_sim: cannot register %s: %d\n",
+			       part->rname[id], ret);
+			return ret;
+		}
+	}
+	return 0;
+}
+
+static int sim_add_client(struct sim_bus *bus, struct sim_part *part)
+{
+	struct i2c_board_info info = {};
+	unsigned int n = 0, names = 0, i;
+	const char *type;
+	int ret;
+
+	type = n_client_names ? client_names[part->index] : part->info->name;
+	strscpy(info.type, type, sizeof(info.type));
+	info.addr = part->addr;
+	for (i = 0; i < SIM_PINS; i++) {
+		if (!part->pins[i].wired)
+			continue;
+		part->irq_names[names++] = i ? "INT2" : "INT1";
+		if (!info.irq)
+			info.irq = part->pins[i].virq;
+	}
+	if (names)
+		part->props[n++] = PROPERTY_ENTRY_STRING_ARRAY_LEN("interrupt-names",
+								   part->irq_names,
+								   names);
+	if (n_mount_matrix)
+		part->props[n++] = PROPERTY_ENTRY_STRING_ARRAY_LEN("mount-matrix",
+								   mount_matrix,
+								   SIM_MATRIX_LEN);
+	if (label)
+		part->props[n++] = PROPERTY_ENTRY_STRING("label", label);
+	part->swnode.name = part->rname[0];
+	part->swnode.properties = part->props;
+	ret = software_node_register(&part->swnode);
+	if (ret)
+		return ret;
+	part->swnode_registered = true;
+	info.swnode = &part->swnode;
+
+	part->client = i2c_new_client_device(&bus->adap, &info);
+	if (IS_ERR(part->client)) {
+		ret = PTR_ERR(part->client);
+		part->client = NULL;
+		return ret;
+	}
+	return 0;
+}
+
+static int sim_check_params(void)
+{
+	unsigned int np = n_parts ? n_parts : 1, i, j;
+
+	if (n_addrs ? n_addrs != np : np != 1) {
+		pr_err("mma845x_sim: addrs needs one address per part (%u parts)\n",
+		       np);
+		return -EINVAL;
+	}
+	if (n_int_pins && n_int_pins != np) {
+		pr_err("mma845x_sim: int_pins needs one entry per part\n");
+		return -EINVAL;
+	}
+	if (n_client_names && n_client_names != np) {
+		pr_err("mma845x_sim: client_names needs one name per part\n");
+		return -EINVAL;
+	}
+	if (n_mount_matrix && n_mount_matrix != SIM_MATRIX_LEN) {
+		pr_err("mma845x_sim: mount_matrix needs 9 values, got %u\n",
+		       n_mount_matrix);
+		return -EINVAL;
+	}
+	for (i = 0; i < np; i++) {
+		int addr = n_addrs ? param_addrs[i] : 0x1c;
+
+		if (n_parts) {
+			for (j = 0; j < ARRAY_SIZE(sim_part_infos); j++)
+				if (sim_part_infos[j].id == param_parts[i])
+					break;
+			if (j == ARRAY_SIZE(sim_part_infos)) {
+				pr_err("mma845x_sim: unknown part %d (8451, 8452 or 8453)\n",
+				       param_parts[i]);
+				return -EINVAL;
+			}
+		}
+		if (addr != 0x1c && addr != 0x1d) {
+			pr_err("mma845x_sim: address 0x%x is not 0x1c or 0x1d\n",
+			       addr);
+			return -EINVAL;
+		}
+		for (j = 0; j < i; j++) {
+			if (param_addrs[j] == addr) {
+				pr_err("mma845x_sim: address 0x%x used twice\n",
+				       addr);
+				return -EINVAL;
+			}
+		}
+		if (n_int_pins && (param_int_pins[i] < 0 || param_int_pins[i] > 3)) {
+			pr_err("mma845x_sim: int_pins entry %d is not 0..3\n",
+			       param_int_pins[i]);
+			return -EINVAL;
+		}
+		if (n_client_names && (!client_names[i][0] ||
+				       strlen(client_names[i]) >= I2C_NAME_SIZE)) {
+			pr_err("mma845x_sim: bad client name '%s'\n",
+			       client_names[i]);
+			return -EINVAL;
+		}
+	}
+	return 0;
+}
+
+static const struct sim_part_info *sim_info_of(int id)
+{
+	unsigned int j;
+
+	for (j = 0; j < ARRAY_SIZE(sim_part_infos); j++)
+		if (sim_part_infos[j].id == id)
+			return &sim_part_infos[j];
+	return &sim_part_infos[0];
+}
+
+static void sim_teardown(struct sim_bus *bus)
+{
+	unsigned int i, id;
+
+	sim_debugfs_exit(bus);
+	for (i = 0; i < bus->num_parts; i++) {
+		struct sim_part *part = &bus->parts[i];
+
+		if (part->client)
+			i2c_unregister_device(part->client);
+		part->client = NULL;
+		if (part->swnode_registered)
+			software_node_unregister(&part->swnode);
+		part->swnode_registered = false;
+	}
+	if (bus->adap_added)
+		i2c_del_adapter(&bus->adap);
+	for (i = 0; i < bus->num_parts; i++)
+		sim_timer_stop_sync(&bus->parts[i]);
+	sim_irq_teardown(bus);
+	for (i = 0; i < bus->num_parts; i++)
+		for (id = 0; id < 2; id++)
+			if (bus->parts[i].rdev[id])
+				regulator_unregister(bus->parts[i].rdev[id]);
+	if (bus->root)
+		root_device_unregister(bus->root);
+	kfree(bus);
+}
+
+static int __init sim_init(void)
+{
+	struct sim_bus *bus;
+	unsigned int i;
+	int ret;
+
+	ret = sim_check_params();
+	if (ret)
+		return ret;
+	bus = kzalloc(sizeof(*bus), GFP_KERNEL);
+	if (!bus)
+		return -ENOMEM;
+	bus->num_parts = n_parts ? n_parts : 1;
+	for (i = 0; i < bus->num_parts; i++) {
+		struct sim_part *part = &bus->parts[i];
+
+		part->bus = bus;
+		part->index = i;
+		part->info = sim_info_of(n_parts ? param_parts[i] : 8451);
+		part->addr = n_addrs ? param_addrs[i] : 0x1c;
+		part->int_pins = n_int_pins ? param_int_pins[i] : 1;
+		sim_part_init_state(part, seed);
+		sim_timer_init(part);
+	}
+
+	bus->root = root_device_register("mma845x_sim");
+	if (IS_ERR(bus->root)) {
+		ret = PTR_ERR(bus->root);
+		bus->root = NULL;
+		goto fail;
+	}
+	ret = sim_irq_setup(bus);
+	if (ret)
+		goto fail;
+
+	bus->adap.owner = THIS_MODULE;
+	bus->adap.algo = &sim_algo;
+	bus->adap.dev.parent = bus->root;
+	strscpy(bus->adap.name, "mma845x-sim", sizeof(bus->adap.name));
+	i2c_set_adapdata(&bus->adap, bus);
+	ret = i2c_add_adapter(&bus->adap);
+	if (ret)
+		goto fail;
+	bus->adap_added = true;
+
+	for (i = 0; i < bus->num_parts; i++) {
+		struct sim_part *part = &bus->parts[i];
+
+		snprintf(part->client_name, sizeof(part->client_name),
+			 "%d-%04x", bus->adap.nr, part->addr);
+		ret = sim_register_supplies(bus, part);
+		if (ret)
+			goto fail;
+	}
+	sim_debugfs_init(bus);
+	if (instantiate) {
+		for (i = 0; i < bus->num_parts; i++) {
+			ret = sim_add_client(bus, &bus->parts[i]);
+			if (ret) {
+				pr_err("mma845x_sim: cannot create client %u: %d\n",
+				       i, ret);
+				goto fail;
+			}
+		}
+	}
+	sim_bus = bus;
+	pr_info("mma845x_sim: %u part(s) on i2c-%d\n", bus->num_parts,
+		bus->adap.nr);
+	return 0;
+
+fail:
+	sim_teardown(bus);
+	return ret;
+}
+
+static void __exit sim_exit(void)
+{
+	sim_teardown(sim_bus);
+}
+
+module_init(sim_init);
+module_exit(sim_exit);
+
+MODULE_DESCRIPTION("Simulated NXP MMA8451Q/8452Q/8453Q accelerometers on a virtual I2C bus");
+MODULE_AUTHOR("mma845x project");
+MODULE_LICENSE("GPL");
