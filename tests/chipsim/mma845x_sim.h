@@ -24,10 +24,13 @@
 #define SIM_PINS		2
 
 /*
- * How long the part stays deaf after a software reset. The datasheet gives no
- * figure beyond "about 1 ms" for the boot sequence; it is a model parameter.
+ * How long the part stays deaf after a software reset, by default. The
+ * datasheet gives no exact figure; the model takes about 1 ms and the
+ * reset_busy_us module parameter overrides it.
  */
 #define SIM_RESET_BUSY_US	1000
+extern unsigned int sim_reset_busy_us;
+extern int sim_nak_errno;
 
 /* A level line that re-fires more often than this per second is a storm. */
 #define SIM_STORM_FIRES_PER_S	2000

@@ -76,6 +76,14 @@ static unsigned long long seed = 1;
 module_param(seed, ullong, 0444);
 MODULE_PARM_DESC(seed, "PRNG seed applied at load (default 1)");
 
+unsigned int sim_reset_busy_us = SIM_RESET_BUSY_US;
+module_param_named(reset_busy_us, sim_reset_busy_us, uint, 0444);
+MODULE_PARM_DESC(reset_busy_us, "how long a part NAKs after a software reset, in us (default 1000)");
+
+int sim_nak_errno = ENXIO;
+module_param_named(nak_errno, sim_nak_errno, int, 0444);
+MODULE_PARM_DESC(nak_errno, "errno of a NAK: 6 (ENXIO, default) or 5 (EIO, as some adapters report it)");
+
 static struct sim_bus *sim_bus;
 
 static struct sim_part *sim_find_part(struct sim_bus *bus, u16 addr)
@@ -127,7 +135,7 @@ static int sim_do_msg(struct sim_part *part, struct i2c_msg *msg)
 
 	spin_lock_irqsave(&part->lock, flags);
 	if (!sim_powered(part) || ktime_before(ktime_get(), part->deaf_until)) {
-		ret = -ENXIO;
+		ret = -sim_nak_errno;
 		goto out;
 	}
 	if (msg->flags & I2C_M_RD) {
@@ -142,8 +150,10 @@ static int sim_do_msg(struct sim_part *part, struct i2c_msg *msg)
 			part->ptr = msg->buf[0];
 		for (i = 1; i < msg->len; i++) {
 			ret = sim_write_reg(part, part->ptr, msg->buf[i]);
-			if (ret)
+			if (ret) {
+				ret = -sim_nak_errno;
 				break;
+			}
 			part->ptr++;
 		}
 	}
@@ -352,6 +362,14 @@ static int sim_check_params(void)
 	}
 	if (n_client_names && n_client_names != np) {
 		pr_err("mma845x_sim: client_names needs one name per part\n");
+		return -EINVAL;
+	}
+	if (sim_nak_errno != ENXIO && sim_nak_errno != EIO) {
+		pr_err("mma845x_sim: nak_errno must be 6 (ENXIO) or 5 (EIO)\n");
+		return -EINVAL;
+	}
+	if (sim_reset_busy_us > 10000000) {
+		pr_err("mma845x_sim: reset_busy_us above 10 s\n");
 		return -EINVAL;
 	}
 	if (n_mount_matrix && n_mount_matrix != SIM_MATRIX_LEN) {

@@ -630,7 +630,7 @@ static void sim_activate(struct sim_part *part)
 static void sim_software_reset(struct sim_part *part)
 {
 	sim_power_on_reset(part);
-	part->deaf_until = ktime_add_us(ktime_get(), SIM_RESET_BUSY_US);
+	part->deaf_until = ktime_add_us(ktime_get(), sim_reset_busy_us);
 	part->counters[SIM_CNT_RESETS]++;
 }
 

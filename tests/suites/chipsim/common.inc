@@ -35,7 +35,9 @@ burst() {
 
 # Signed value of a left-justified MSB/LSB pair with BITS data bits.
 s14() { # MSB LSB BITS
-	awk -v m="$1" -v l="$2" -v b="$3" 'BEGIN { v = m * 256 + l; if (v >= 32768) v -= 65536; printf "%d\n", int(v / 2 ^ (16 - b)) }'
+	_v=$(($1 * 256 + $2))
+	[ $_v -ge 32768 ] && _v=$((_v - 65536))
+	echo $((_v / (1 << (16 - $3))))
 }
 
 # Puts a part in standby, writes REG=VAL pairs, then restores CTRL_REG1=ctrl1.
@@ -49,4 +51,30 @@ standby_write() { # ADDR CTRL1 REG VAL [REG VAL...]
 		shift 2
 	done
 	wr "$_a" 0x2a "$_c"
+}
+
+# True once the part has a sample nobody read yet (STATUS.ZYXDR, FIFO off).
+drdy() { # ADDR
+	[ $(($(rd "$1" 0x00) & 8)) -ne 0 ]
+}
+
+# sample ADDR BITS: X Y Z counts of the data registers, one burst.
+sample() {
+	set -- "$1" "$2" $(burst "$1" 0x01 6)
+	[ $# -eq 8 ] || return 1
+	echo "$(s14 "$3" "$4" "$2") $(s14 "$5" "$6" "$2") $(s14 "$7" "$8" "$2")"
+}
+
+# fresh ADDR BITS: the first sample converted after this call (FIFO off).
+fresh() {
+	sample "$1" "$2" >/dev/null || return 1
+	wait_for 5 drdy "$1" || return 1
+	sample "$1" "$2"
+}
+
+# field N of the words that follow
+field() {
+	_n=$1
+	shift
+	eval "echo \${$_n}"
 }
