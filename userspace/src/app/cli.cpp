@@ -1,0 +1,568 @@
+#include "app/cli.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "accelcal/conversions.hpp"
+#include "app/lock.hpp"
+#include "app/procedures.hpp"
+#include "app/store.hpp"
+#include "device/device.hpp"
+
+#ifndef IIO_ACCEL_CAL_VERSION
+#define IIO_ACCEL_CAL_VERSION "unknown"
+#endif
+
+namespace accelcal {
+
+namespace {
+
+struct GlobalOptions {
+    std::string device;
+    std::string uri = "local:";
+    bool json = false;
+    std::string log_file;
+    std::string limits_file;
+    std::string serial;
+    std::string store_dir = "/var/lib/iio-accel-cal";
+    std::size_t samples = 0;
+    double odr = 0.0;
+    double timeout_s = 60.0;
+};
+
+struct CommandOptions {
+    std::string face = "+Z";
+    std::string six_face;
+    bool six_clear = false;
+    std::string method = "mean4";
+};
+
+int exit_code_for(const Error& error) {
+    switch (error.kind) {
+        case ErrorKind::usage:
+            return exit_usage;
+        case ErrorKind::device:
+            return exit_device_error;
+        case ErrorKind::procedure:
+        case ErrorKind::range:
+            return exit_procedure_failed;
+        case ErrorKind::store:
+            return exit_store_error;
+    }
+    return exit_device_error;
+}
+
+std::string utc_timestamp() {
+    const std::time_t now = std::time(nullptr);
+    std::tm parts{};
+    gmtime_r(&now, &parts);
+    std::array<char, 32> text{};
+    std::strftime(text.data(), text.size(), "%Y-%m-%dT%H:%M:%SZ", &parts);
+    return text.data();
+}
+
+class TerminalFeedback : public Feedback {
+  public:
+    TerminalFeedback() : tty_(::isatty(STDERR_FILENO) == 1) {}
+    ~TerminalFeedback() override { end_progress(); }
+
+    void prompt(std::string_view message) override {
+        end_progress();
+        std::cerr << ">>> " << message << std::endl;
+    }
+    void status(std::string_view message) override {
+        end_progress();
+        std::cerr << message << std::endl;
+    }
+    void progress(std::string_view what, std::size_t done, std::size_t total) override {
+        if (tty_) {
+            std::cerr << fmt::format("\r{}: {}/{} samples", what, done, total) << std::flush;
+            in_progress_ = done < total;
+            if (!in_progress_) {
+                std::cerr << std::endl;
+            }
+        } else if (done == total) {
+            std::cerr << fmt::format("{}: {} samples", what, total) << std::endl;
+        }
+    }
+
+  private:
+    void end_progress() {
+        if (in_progress_) {
+            std::cerr << std::endl;
+            in_progress_ = false;
+        }
+    }
+    bool tty_;
+    bool in_progress_ = false;
+};
+
+class Command {
+  public:
+    Command(const GlobalOptions& global, const CancelToken& cancel)
+        : global_(global), cancel_(cancel), store_(global.store_dir) {}
+
+    int run(const std::string& name, const CommandOptions& options) {
+        auto limits = load_limits();
+        if (!limits) {
+            return report_error(limits.error());
+        }
+        limits_ = *limits;
+        // Bad arguments are reported before the device is touched.
+        auto procedure_options = make_procedure_options(options);
+        if (!procedure_options) {
+            return report_error(procedure_options.error());
+        }
+        if (!options.six_face.empty() && !parse_face(options.six_face)) {
+            return report_error(
+                make_error(ErrorKind::usage,
+                           fmt::format("--face {}: use +X -X +Y -Y +Z or -Z", options.six_face)));
+        }
+        if (name == "list") {
+            return list();
+        }
+        auto context = open_iio_context(global_.uri);
+        if (!context) {
+            return report_error(context.error());
+        }
+        auto device = (*context)->open(global_.device);
+        if (!device) {
+            return report_error(device.error());
+        }
+        device_ = device->get();
+        info_ = device_->info();
+        if (name == "show") {
+            return show();
+        }
+        // Everything else changes the device: one run per device at a time.
+        auto lock = DeviceLock::acquire(store_.directory(), info_.store_key);
+        if (!lock) {
+            return report_error(lock.error());
+        }
+        if (name == "reset") {
+            return write_registers({0, 0, 0}, "reset");
+        }
+        if (name == "restore") {
+            return restore();
+        }
+        // A store file that fails validation stops the run before anything is written.
+        auto saved = store_.load(info_.store_key);
+        if (!saved) {
+            return report_error(saved.error());
+        }
+        TerminalFeedback feedback;
+        const ProcedureEnv env{*device_, feedback, cancel_};
+        const Persist persist = [this](const CalibrationRecord& record) { return save(record); };
+        if (name == "flat") {
+            return finish(run_flat(env, *procedure_options, persist));
+        }
+        if (name == "zero") {
+            return finish(run_zero(env, *procedure_options, persist));
+        }
+        if (name == "verify") {
+            return finish(run_verify(env, *procedure_options));
+        }
+        if (name == "six") {
+            return six(env, *procedure_options, options, persist);
+        }
+        return report_error(make_error(ErrorKind::usage, "no command given; see --help"));
+    }
+
+  private:
+    Result<Limits> load_limits() const {
+        if (global_.limits_file.empty()) {
+            return Limits{};
+        }
+        std::ifstream in(global_.limits_file);
+        if (!in) {
+            return make_error(ErrorKind::usage,
+                              fmt::format("cannot read limits file {}", global_.limits_file));
+        }
+        std::ostringstream text;
+        text << in.rdbuf();
+        auto parsed = parse_limits(text.str());
+        if (!parsed) {
+            return make_error(ErrorKind::usage,
+                              fmt::format("{}: {}", global_.limits_file, parsed.error().message));
+        }
+        return parsed;
+    }
+
+    Result<ProcedureOptions> make_procedure_options(const CommandOptions& options) const {
+        ProcedureOptions p;
+        p.limits = limits_;
+        if (global_.samples > 0) {
+            p.samples = global_.samples;
+        }
+        if (global_.odr > 0.0) {
+            p.odr = global_.odr;
+        }
+        const std::optional<Face> face = parse_face(options.face);
+        if (!face) {
+            return make_error(ErrorKind::usage,
+                              fmt::format("--face {}: use +X -X +Y -Y +Z or -Z", options.face));
+        }
+        p.face = *face;
+        p.timeout = std::chrono::milliseconds(static_cast<long>(global_.timeout_s * 1000));
+        p.six_method =
+            options.method == "midpoint" ? SixMethod::midpoint : SixMethod::mean_of_zero_g_faces;
+        p.serial = global_.serial;
+        p.tool_version = IIO_ACCEL_CAL_VERSION;
+        p.timestamp = utc_timestamp();
+        return p;
+    }
+
+    Result<void> save(const CalibrationRecord& record) const {
+        StoredCalibration c;
+        c.store_key = info_.store_key;
+        c.procedure = record.procedure;
+        c.serial = record.serial;
+        c.saved_at = record.timestamp;
+        c.calibbias_lsb = record.as_left_lsb.value_or(record.as_found_lsb);
+        if (record.six) {
+            c.sensitivity = record.six->sensitivity;
+        }
+        return store_.save(c);
+    }
+
+    int six(const ProcedureEnv& env, const ProcedureOptions& p, const CommandOptions& options,
+            const Persist& persist) {
+        if (options.six_clear) {
+            if (auto r = store_.clear_six_state(info_.store_key); !r) {
+                return report_error(r.error());
+            }
+            std::cerr << "six-position state discarded for " << info_.store_key << std::endl;
+            return exit_pass;
+        }
+        if (options.six_face.empty()) {
+            return finish(run_six_operator(env, p, persist));
+        }
+        const std::optional<Face> face = parse_face(options.six_face);
+        if (!face) {
+            return report_error(
+                make_error(ErrorKind::usage,
+                           fmt::format("--face {}: use +X -X +Y -Y +Z or -Z", options.six_face)));
+        }
+        auto state = store_.load_six_state(info_.store_key);
+        if (!state) {
+            return report_error(state.error());
+        }
+        auto step = run_six_fixture(env, p, *face, *state, persist);
+        if (!step) {
+            return report_error(step.error());
+        }
+        if (step->complete) {
+            if (auto r = store_.clear_six_state(info_.store_key); !r) {
+                return report_error(r.error());
+            }
+        } else if (auto r = store_.save_six_state(step->state); !r) {
+            return report_error(r.error());
+        }
+        return emit(step->record);
+    }
+
+    int finish(const Result<CalibrationRecord>& record) {
+        if (!record) {
+            return report_error(record.error());
+        }
+        return emit(*record);
+    }
+
+    int emit(const CalibrationRecord& record) {
+        const nlohmann::json doc = to_json(record);
+        if (global_.json) {
+            std::cout << doc.dump(2) << std::endl;
+        } else {
+            std::cout << render_table(record);
+        }
+        append_log(doc);
+        return record.pass ? exit_pass : exit_limits_failed;
+    }
+
+    int report_error(const Error& error) {
+        const int code = exit_code_for(error);
+        std::cerr << "iio-accel-cal: " << error.message << std::endl;
+        nlohmann::json doc{{"pass", false},
+                           {"error", error.message},
+                           {"exit_code", code},
+                           {"serial", global_.serial},
+                           {"device", info_.store_key},
+                           {"tool_version", IIO_ACCEL_CAL_VERSION},
+                           {"timestamp", utc_timestamp()}};
+        if (global_.json) {
+            std::cout << doc.dump(2) << std::endl;
+        }
+        append_log(doc);
+        return code;
+    }
+
+    void append_log(const nlohmann::json& doc) {
+        if (global_.log_file.empty()) {
+            return;
+        }
+        std::ofstream log(global_.log_file, std::ios::app);
+        log << doc.dump() << "\n";
+        if (!log) {
+            std::cerr << "iio-accel-cal: cannot append to " << global_.log_file << std::endl;
+        }
+    }
+
+    int list() {
+        auto context = open_iio_context(global_.uri);
+        if (!context) {
+            return report_error(context.error());
+        }
+        nlohmann::json devices = nlohmann::json::array();
+        for (const DeviceInfo& d : (*context)->accelerometers()) {
+            if (global_.json) {
+                devices.push_back({{"id", d.id},
+                                   {"name", d.name},
+                                   {"label", d.label},
+                                   {"bus_address", d.bus_address},
+                                   {"store_key", d.store_key}});
+            } else {
+                std::cout << fmt::format("{}\t{}\t{}\t{}\n", d.id, d.name,
+                                         d.label.empty() ? "-" : d.label, d.store_key);
+            }
+        }
+        if (global_.json) {
+            std::cout << devices.dump(2) << std::endl;
+        }
+        return exit_pass;
+    }
+
+    int show() {
+        auto calibbias = device_->calibbias();
+        if (!calibbias) {
+            return report_error(calibbias.error());
+        }
+        auto scale = device_->scale();
+        if (!scale) {
+            return report_error(scale.error());
+        }
+        auto odr = device_->sampling_frequency();
+        if (!odr) {
+            return report_error(odr.error());
+        }
+        auto saved = store_.load(info_.store_key);
+        auto state = store_.load_six_state(info_.store_key);
+        nlohmann::json doc{{"device",
+                            {{"id", info_.id},
+                             {"name", info_.name},
+                             {"label", info_.label},
+                             {"bus_address", info_.bus_address},
+                             {"store_key", info_.store_key}}},
+                           {"scale", *scale},
+                           {"sampling_frequency", *odr},
+                           {"calibbias_lsb", {(*calibbias)[0], (*calibbias)[1], (*calibbias)[2]}},
+                           {"calibbias_mg",
+                            {off_lsb_to_mg((*calibbias)[0]), off_lsb_to_mg((*calibbias)[1]),
+                             off_lsb_to_mg((*calibbias)[2])}}};
+        if (auto cpg = counts_per_g_from_scale(*scale); cpg) {
+            doc["counts_per_g"] = *cpg;
+        }
+        if (device_->has_oversampling()) {
+            if (auto osr = device_->oversampling_ratio(); osr) {
+                doc["oversampling_ratio"] = *osr;
+            }
+        }
+        if (!saved) {
+            doc["saved_error"] = saved.error().message;
+        } else if (*saved) {
+            const StoredCalibration& c = **saved;
+            doc["saved"] = {
+                {"calibbias_lsb", {c.calibbias_lsb[0], c.calibbias_lsb[1], c.calibbias_lsb[2]}},
+                {"procedure", c.procedure},
+                {"serial", c.serial},
+                {"saved_at", c.saved_at}};
+            if (c.sensitivity) {
+                doc["saved"]["sensitivity"] = {(*c.sensitivity)[0], (*c.sensitivity)[1],
+                                               (*c.sensitivity)[2]};
+            }
+        }
+        if (state && *state) {
+            nlohmann::json faces = nlohmann::json::array();
+            for (const Face& f : all_faces) {
+                if ((**state).part_reading_g[face_index(f)]) {
+                    faces.push_back(f.name());
+                }
+            }
+            doc["six_faces_measured"] = faces;
+        }
+        if (global_.json) {
+            std::cout << doc.dump(2) << std::endl;
+            return exit_pass;
+        }
+        std::cout << fmt::format("device      {} ({}), label {}, key {}\n", info_.name, info_.id,
+                                 info_.label.empty() ? "-" : info_.label, info_.store_key);
+        std::cout << fmt::format("scale       {} m/s^2 per count", *scale);
+        if (doc.contains("counts_per_g")) {
+            std::cout << fmt::format(" ({} counts/g)", doc["counts_per_g"].get<int>());
+        }
+        std::cout << fmt::format("\nodr         {} Hz\n", *odr);
+        std::cout << fmt::format("calibbias   X {} Y {} Z {} LSB ({:+.2f} {:+.2f} {:+.2f} mg)\n",
+                                 (*calibbias)[0], (*calibbias)[1], (*calibbias)[2],
+                                 off_lsb_to_mg((*calibbias)[0]), off_lsb_to_mg((*calibbias)[1]),
+                                 off_lsb_to_mg((*calibbias)[2]));
+        if (!saved) {
+            std::cout << "saved       unusable: " << saved.error().message << "\n";
+        } else if (*saved) {
+            const StoredCalibration& c = **saved;
+            std::cout << fmt::format("saved       X {} Y {} Z {} LSB by {} at {}\n",
+                                     c.calibbias_lsb[0], c.calibbias_lsb[1], c.calibbias_lsb[2],
+                                     c.procedure, c.saved_at);
+        } else {
+            std::cout << "saved       none in " << store_.directory().string() << "\n";
+        }
+        if (doc.contains("six_faces_measured")) {
+            std::cout << "six state   faces measured: " << doc["six_faces_measured"].dump() << "\n";
+        }
+        return exit_pass;
+    }
+
+    int write_registers(const Triple& lsb, const std::string& what) {
+        auto before = device_->calibbias();
+        if (!before) {
+            return report_error(before.error());
+        }
+        for (Axis axis : all_axes) {
+            if (auto r = device_->set_calibbias(axis, lsb[index(axis)]); !r) {
+                // Half-written registers are worse than the old ones: put those back.
+                for (Axis back : all_axes) {
+                    (void)device_->set_calibbias(back, (*before)[index(back)]);
+                }
+                return report_error(make_error(
+                    r.error().kind, r.error().message + "; previous calibbias restored"));
+            }
+        }
+        auto after = device_->calibbias();
+        if (!after) {
+            return report_error(after.error());
+        }
+        if (*after != lsb) {
+            return report_error(make_error(
+                ErrorKind::device,
+                fmt::format("{}: calibbias reads back {} {} {}, not {} {} {}", what, (*after)[0],
+                            (*after)[1], (*after)[2], lsb[0], lsb[1], lsb[2])));
+        }
+        nlohmann::json doc{{"procedure", what},
+                           {"device", info_.store_key},
+                           {"serial", global_.serial},
+                           {"timestamp", utc_timestamp()},
+                           {"tool_version", IIO_ACCEL_CAL_VERSION},
+                           {"as_found_lsb", {(*before)[0], (*before)[1], (*before)[2]}},
+                           {"as_left_lsb", {lsb[0], lsb[1], lsb[2]}},
+                           {"pass", true}};
+        if (global_.json) {
+            std::cout << doc.dump(2) << std::endl;
+        } else {
+            std::cout << fmt::format("{}: calibbias X {} Y {} Z {} LSB (was {} {} {})\n", what,
+                                     lsb[0], lsb[1], lsb[2], (*before)[0], (*before)[1],
+                                     (*before)[2]);
+        }
+        append_log(doc);
+        return exit_pass;
+    }
+
+    int restore() {
+        auto saved = store_.load(info_.store_key);
+        if (!saved) {
+            return report_error(saved.error());
+        }
+        if (!*saved) {
+            return report_error(make_error(
+                ErrorKind::store, fmt::format("no saved calibration for {} in {}", info_.store_key,
+                                              store_.directory().string())));
+        }
+        return write_registers((**saved).calibbias_lsb, "restore");
+    }
+
+    const GlobalOptions& global_;
+    const CancelToken& cancel_;
+    CalibrationStore store_;
+    Limits limits_;
+    AccelDevice* device_ = nullptr;
+    DeviceInfo info_;
+};
+
+}  // namespace
+
+int run_cli(int argc, char** argv, const CancelToken& cancel) {
+    CLI::App app{
+        "iio-accel-cal: offset calibration of MMA8451Q/8452Q/8453Q accelerometers over IIO, "
+        "after NXP AN4069 (flat and six-position), with rounding to nearest, rollback on "
+        "failure and a saved calibration per device."};
+    app.set_version_flag("--version", IIO_ACCEL_CAL_VERSION);
+    app.require_subcommand(1);
+    app.fallthrough();
+    GlobalOptions global;
+    CommandOptions options;
+    app.add_option("-d,--device", global.device,
+                   "IIO device id, name or label (default: the only accelerometer)");
+    app.add_option("--uri", global.uri, "libiio context URI: local: or ip:HOST")
+        ->capture_default_str();
+    app.add_flag("--json", global.json, "print the result as JSON on stdout");
+    app.add_option("--log", global.log_file, "append one JSON line per run to FILE");
+    app.add_option("--limits", global.limits_file,
+                   "JSON pass/fail limits: offset_mg, sensitivity_error_pct, noise_mg, "
+                   "residual_mg");
+    app.add_option("--serial", global.serial, "board serial number for the records");
+    app.add_option("--store", global.store_dir, "directory of saved calibrations")
+        ->capture_default_str();
+    app.add_option("--samples", global.samples,
+                   "samples per measurement (default: from the measured noise, so it adds at "
+                   "most 0.2 mg at 3 sigma)")
+        ->check(CLI::Range(std::size_t{16}, std::size_t{1000000}));
+    app.add_option("--odr", global.odr, "sampling frequency to calibrate at, Hz (default 100)");
+    app.add_option("--timeout", global.timeout_s,
+                   "seconds to wait for a still board or a face (default 60)")
+        ->check(CLI::PositiveNumber);
+
+    app.add_subcommand("list", "list the IIO accelerometers in the context");
+    auto* flat = app.add_subcommand(
+        "flat",
+        "flat method: the board lies with one face up (default +Z); measures, writes the "
+        "offsets rounded to nearest, re-measures and refines once");
+    flat->add_option("--face", options.face, "face that is up: +X -X +Y -Y +Z -Z")
+        ->capture_default_str();
+    auto* six = app.add_subcommand(
+        "six",
+        "six-position method: without --face, prompts for each face and waits for it; with "
+        "--face F, measures that face only and keeps it in the store until all six are done");
+    six->add_option("--face", options.six_face, "fixture mode: the face up for this call");
+    six->add_flag("--clear", options.six_clear, "discard the fixture-mode faces measured so far");
+    six->add_option("--method", options.method,
+                    "offset from the mean of the four 0 g faces (mean4) or the midpoint of "
+                    "+1 g and -1 g (midpoint)")
+        ->check(CLI::IsMember({"mean4", "midpoint"}))
+        ->capture_default_str();
+    app.add_subcommand("zero",
+                       "the current (tilted) pose becomes zero, as far as the offset registers "
+                       "reach (-250..+248 mg)");
+    app.add_subcommand("show", "show the device's calibbias, settings and saved calibration");
+    app.add_subcommand("reset", "set the offset registers to 0");
+    app.add_subcommand("verify", "measure the residual on the face that is up, write nothing");
+    app.add_subcommand("restore", "write the saved calibration back (after a reset or reboot)");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int rc = app.exit(e);
+        return rc == 0 ? exit_pass : exit_usage;
+    }
+    const std::string name = app.get_subcommands().front()->get_name();
+    Command command(global, cancel);
+    return command.run(name, options);
+}
+
+}  // namespace accelcal

@@ -1,0 +1,610 @@
+#include "app/procedures.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "accelcal/conversions.hpp"
+#include "accelcal/solvers.hpp"
+#include "app/safety.hpp"
+#include "app/sampling.hpp"
+
+namespace accelcal {
+
+namespace {
+
+constexpr double preferred_odr_hz = 100.0;
+// Refine when the residual exceeds half a register LSB.
+constexpr double refine_threshold_g = 0.5 / off_lsb_per_g;
+
+double max_abs(const Vec3& v) {
+    return std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])});
+}
+
+std::string face_list(const std::vector<Face>& faces) {
+    std::string out;
+    for (const Face& f : faces) {
+        out += (out.empty() ? "" : " ") + f.name();
+    }
+    return out;
+}
+
+// One procedure's hold on the device: the guards, and the best-resolving configuration.
+class Session {
+  public:
+    static Result<Session> begin(const ProcedureEnv& env, const ProcedureOptions& options) {
+        auto settings = SettingsGuard::capture(env.device);
+        if (!settings) {
+            return settings.error();
+        }
+        auto calibbias = CalibbiasGuard::capture(env.device);
+        if (!calibbias) {
+            return calibbias.error();
+        }
+        Session session(env, options, std::move(settings).value(), std::move(calibbias).value());
+        if (auto configured = session.configure(); !configured) {
+            return session.fail(configured.error());
+        }
+        return session;
+    }
+
+    Session(Session&&) = default;
+
+    SamplingContext sampling() const {
+        return SamplingContext{env_.device,
+                               env_.feedback,
+                               env_.cancel,
+                               counts_per_g_,
+                               options_.limits.max_noise_mg * 1e-3,
+                               options_.timeout,
+                               window_samples_};
+    }
+    int counts_per_g() const { return counts_per_g_; }
+    const Triple& as_found() const { return calibbias_.as_found(); }
+    std::vector<std::string>& notes() { return notes_; }
+
+    std::size_t samples_for(double noise_g) const {
+        if (options_.samples) {
+            return *options_.samples;
+        }
+        return samples_for_noise(noise_g, options_.noise_target_g, options_.noise_sigmas,
+                                 2 * window_samples_, options_.max_samples);
+    }
+
+    Result<void> write(const Triple& lsb) { return calibbias_.write(lsb); }
+
+    // Restores everything the procedure changed and returns `error` with how that went.
+    Error fail(Error error) {
+        Error out = with_cleanup(std::move(error), calibbias_.rollback(),
+                                 "restoring the as-found calibbias");
+        return with_cleanup(std::move(out), settings_.restore(), "restoring the device settings");
+    }
+
+    // Keeps the new calibbias, puts the settings back.
+    Result<void> complete() {
+        calibbias_.commit();
+        return settings_.restore();
+    }
+
+    // Limits failed: as-found calibbias back, settings back, no error.
+    Result<void> abandon() {
+        if (auto r = calibbias_.rollback(); !r) {
+            return r;
+        }
+        return settings_.restore();
+    }
+
+    CalibrationRecord new_record(const std::string& procedure) const {
+        CalibrationRecord record;
+        record.procedure = procedure;
+        record.tool_version = options_.tool_version;
+        record.timestamp = options_.timestamp;
+        record.serial = options_.serial;
+        record.device = env_.device.info();
+        record.counts_per_g = counts_per_g_;
+        record.as_found_lsb = calibbias_.as_found();
+        return record;
+    }
+
+  private:
+    Session(const ProcedureEnv& env, const ProcedureOptions& options, SettingsGuard settings,
+            CalibbiasGuard calibbias)
+        : env_(env),
+          options_(options),
+          settings_(std::move(settings)),
+          calibbias_(std::move(calibbias)) {}
+
+    Result<void> configure() {
+        AccelDevice& device = env_.device;
+        auto scales = device.scale_available();
+        if (!scales) {
+            return scales.error();
+        }
+        auto finest = finest_scale(*scales);
+        if (!finest) {
+            return finest.error();
+        }
+        if (auto r = device.set_scale(*finest); !r) {
+            return r;
+        }
+        auto scale = device.scale();
+        if (!scale) {
+            return scale.error();
+        }
+        auto cpg = counts_per_g_from_scale(*scale);
+        if (!cpg) {
+            return cpg.error();
+        }
+        counts_per_g_ = *cpg;
+        auto rates = device.sampling_frequency_available();
+        if (!rates) {
+            return rates.error();
+        }
+        std::optional<double> odr = options_.odr;
+        if (!odr && std::find(rates->begin(), rates->end(), preferred_odr_hz) != rates->end()) {
+            odr = preferred_odr_hz;
+        }
+        if (odr) {
+            if (std::none_of(rates->begin(), rates->end(),
+                             [&](double r) { return std::fabs(r - *odr) < 1e-6; })) {
+                return make_error(ErrorKind::usage,
+                                  fmt::format("--odr {} is not one the device offers", *odr));
+            }
+            if (auto r = device.set_sampling_frequency(*odr); !r) {
+                return r;
+            }
+        }
+        if (device.has_oversampling()) {
+            // The highest ratio is the high-resolution mode: least noise per sample.
+            auto ratios = device.oversampling_ratio_available();
+            if (ratios && !ratios->empty()) {
+                if (auto r = device.set_oversampling_ratio(
+                        *std::max_element(ratios->begin(), ratios->end()));
+                    !r) {
+                    return r;
+                }
+            }
+        }
+        auto rate = device.sampling_frequency();
+        if (!rate) {
+            return rate.error();
+        }
+        window_samples_ = std::clamp<std::size_t>(static_cast<std::size_t>(*rate / 4.0), 8, 64);
+        return success();
+    }
+
+    ProcedureEnv env_;
+    ProcedureOptions options_;
+    SettingsGuard settings_;
+    CalibbiasGuard calibbias_;
+    int counts_per_g_ = 0;
+    std::size_t window_samples_ = 16;
+    std::vector<std::string> notes_;
+};
+
+PoseFilter any_still_pose() {
+    return [](const StillPose&) { return std::string{}; };
+}
+
+FaceAverage face_average(const Face& face, const SampleStats& stats) {
+    return FaceAverage{face.name(), stats.mean(), stats.stddev(), stats.count()};
+}
+
+void note_quantisation(Session& session, double noise_g) {
+    if (noise_g < 0.5 / session.counts_per_g()) {
+        session.notes().push_back(fmt::format(
+            "noise {:.3f} mg is under half a count ({:.3f} mg): averages resolve only to a count",
+            noise_g * 1e3, 0.5e3 / session.counts_per_g()));
+    }
+}
+
+enum class FlatKind { flat, zero };
+
+Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const ProcedureOptions& options,
+                                        const Persist& persist, FlatKind kind) {
+    auto begun = Session::begin(env, options);
+    if (!begun) {
+        return begun.error();
+    }
+    Session& session = *begun;
+    const SamplingContext ctx = session.sampling();
+    env.feedback.status(kind == FlatKind::flat
+                            ? fmt::format("lay the board flat with {} up", options.face.name())
+                            : "hold the board in the pose that becomes zero");
+    auto pose = wait_until_still(ctx, any_still_pose());
+    if (!pose) {
+        return session.fail(pose.error());
+    }
+    Face face = options.face;
+    if (kind == FlatKind::flat) {
+        if (!pose->face || *pose->face != face) {
+            return session.fail(
+                make_error(ErrorKind::procedure,
+                           fmt::format("wrong face: {} is up, expected {}",
+                                       pose->face ? pose->face->name() : std::string("no face"),
+                                       face.name())));
+        }
+    } else {
+        // The axis nearest vertical keeps its 1 g; everything else the pose shows is offset.
+        std::size_t up = 0;
+        for (std::size_t i = 1; i < 3; ++i) {
+            if (std::fabs(pose->mean_g[i]) > std::fabs(pose->mean_g[up])) {
+                up = i;
+            }
+        }
+        face = Face{static_cast<Axis>(up), pose->mean_g[up] >= 0 ? +1 : -1};
+        session.notes().push_back(fmt::format("zero pose is {:.1f} degrees from {}",
+                                              tilt_from_face_deg(pose->mean_g, face), face.name()));
+    }
+    note_quantisation(session, pose->noise_g);
+    const std::size_t samples = session.samples_for(pose->noise_g);
+    auto as_found = measure(ctx, samples, "averaging the as-found offset");
+    if (!as_found) {
+        return session.fail(as_found.error());
+    }
+    CalibrationRecord record = session.new_record(kind == FlatKind::flat ? "flat" : "zero");
+    record.samples_per_face = samples;
+    record.faces.push_back(face_average(face, *as_found));
+    record.noise_g = as_found->stddev();
+    record.as_found_offset_g = flat_offset(as_found->mean(), face);
+    record.part_offset_g = remove_register_offset(record.as_found_offset_g, session.as_found());
+
+    auto target = registers_nulling(record.as_found_offset_g, session.as_found());
+    if (!target) {
+        return session.fail(target.error());
+    }
+    if (auto written = session.write(*target); !written) {
+        return session.fail(written.error());
+    }
+    auto after = measure(ctx, samples, "re-measuring after the write");
+    if (!after) {
+        return session.fail(after.error());
+    }
+    Vec3 residual = flat_offset(after->mean(), face);
+    if (max_abs(residual) > refine_threshold_g) {
+        auto refined = registers_nulling(residual, *target);
+        if (!refined) {
+            return session.fail(refined.error());
+        }
+        if (*refined != *target) {
+            session.notes().push_back(
+                fmt::format("refined once: residual {:.3f} mg over half a register LSB",
+                            max_abs(residual) * 1e3));
+            if (auto written = session.write(*refined); !written) {
+                return session.fail(written.error());
+            }
+            target = refined;
+            after = measure(ctx, samples, "re-measuring after the refinement");
+            if (!after) {
+                return session.fail(after.error());
+            }
+            residual = flat_offset(after->mean(), face);
+        }
+    }
+    record.faces.push_back(face_average(face, *after));
+    record.as_left_lsb = *target;
+    record.residual_g = residual;
+    Measurements measured{record.part_offset_g, record.noise_g, residual, std::nullopt};
+    if (kind == FlatKind::zero) {
+        // A deliberate tilt is not a board defect: the offset limit does not apply.
+        measured.offset_g = {0.0, 0.0, 0.0};
+    }
+    record.checks = check_limits(measured, options.limits);
+    record.pass = all_pass(record.checks);
+    record.notes = session.notes();
+    if (!record.pass) {
+        record.notes.push_back("limits failed: the as-found calibbias is restored");
+        if (auto r = session.abandon(); !r) {
+            return make_error(r.error().kind, r.error().message);
+        }
+        return record;
+    }
+    if (auto saved = persist(record); !saved) {
+        return session.fail(saved.error());
+    }
+    if (auto done = session.complete(); !done) {
+        return done.error();
+    }
+    return record;
+}
+
+struct SixProgress {
+    SixFaceReadings part_readings;
+    std::array<Vec3, 6> noise{};
+    std::array<std::size_t, 6> samples{};
+};
+
+std::vector<Face> remaining_faces(const SixFaceReadings& readings) {
+    std::vector<Face> out;
+    for (const Face& face : all_faces) {
+        if (!readings[face_index(face)]) {
+            out.push_back(face);
+        }
+    }
+    return out;
+}
+
+// All six faces measured: solve, write, verify on the face the board lies on now.
+Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOptions& options,
+                                     const Persist& persist, Session& session,
+                                     const SixProgress& progress, Face current_face,
+                                     CalibrationRecord record) {
+    const SamplingContext ctx = session.sampling();
+    auto solution = solve_six_position(progress.part_readings);
+    if (!solution) {
+        return session.fail(solution.error());
+    }
+    record.six = *solution;
+    std::vector<Orientation> orientations;
+    for (const Face& face : all_faces) {
+        orientations.push_back({face.gravity(), *progress.part_readings[face_index(face)]});
+        for (std::size_t i = 0; i < 3; ++i) {
+            record.noise_g[i] = std::max(record.noise_g[i], progress.noise[face_index(face)][i]);
+        }
+    }
+    if (auto fit = fit_linear_model(orientations); fit) {
+        record.lsq = *fit;
+    } else {
+        session.notes().push_back("least-squares fit: " + fit.error().message);
+    }
+    const Vec3 part_offset = options.six_method == SixMethod::midpoint
+                                 ? solution->offset_midpoint
+                                 : solution->offset_mean_of_zero_g_faces;
+    record.part_offset_g = part_offset;
+    record.as_found_offset_g = part_offset;
+    for (std::size_t i = 0; i < 3; ++i) {
+        record.as_found_offset_g[i] += session.as_found()[i] / off_lsb_per_g;
+    }
+    session.notes().push_back(options.six_method == SixMethod::midpoint
+                                  ? "offsets from the midpoint of +1 g and -1 g"
+                                  : "offsets from the mean of the four 0 g faces");
+    auto target = registers_nulling(part_offset, {0, 0, 0});
+    if (!target) {
+        return session.fail(target.error());
+    }
+    if (auto written = session.write(*target); !written) {
+        return session.fail(written.error());
+    }
+    const std::size_t samples = record.samples_per_face;
+    auto after = measure(ctx, samples, "verifying on the last face");
+    if (!after) {
+        return session.fail(after.error());
+    }
+    // The vertical axis reads its own sensitivity, not 1 g: take that out of the residual.
+    Vec3 expected = current_face.gravity();
+    for (std::size_t i = 0; i < 3; ++i) {
+        expected[i] *= solution->sensitivity[i];
+    }
+    const Vec3 residual = after->mean() - expected;
+    record.faces.push_back(face_average(current_face, *after));
+    record.faces.back().face += " (verify)";
+    record.as_left_lsb = *target;
+    record.residual_g = residual;
+    record.checks = check_limits(
+        Measurements{part_offset, record.noise_g, residual, solution->sensitivity}, options.limits);
+    record.pass = all_pass(record.checks);
+    record.notes = session.notes();
+    if (!record.pass) {
+        record.notes.push_back("limits failed: the as-found calibbias is restored");
+        if (auto r = session.abandon(); !r) {
+            return r.error();
+        }
+        return record;
+    }
+    if (auto saved = persist(record); !saved) {
+        return session.fail(saved.error());
+    }
+    if (auto done = session.complete(); !done) {
+        return done.error();
+    }
+    (void)env;
+    return record;
+}
+
+}  // namespace
+
+Result<CalibrationRecord> run_flat(const ProcedureEnv& env, const ProcedureOptions& options,
+                                   const Persist& persist) {
+    return run_flat_kind(env, options, persist, FlatKind::flat);
+}
+
+Result<CalibrationRecord> run_zero(const ProcedureEnv& env, const ProcedureOptions& options,
+                                   const Persist& persist) {
+    return run_flat_kind(env, options, persist, FlatKind::zero);
+}
+
+Result<CalibrationRecord> run_verify(const ProcedureEnv& env, const ProcedureOptions& options) {
+    auto begun = Session::begin(env, options);
+    if (!begun) {
+        return begun.error();
+    }
+    Session& session = *begun;
+    const SamplingContext ctx = session.sampling();
+    auto pose = wait_until_still(ctx, any_still_pose());
+    if (!pose) {
+        return session.fail(pose.error());
+    }
+    if (!pose->face) {
+        return session.fail(
+            make_error(ErrorKind::procedure, "no face is up: lay the board on a face to verify"));
+    }
+    const Face face = *pose->face;
+    note_quantisation(session, pose->noise_g);
+    const std::size_t samples = session.samples_for(pose->noise_g);
+    auto stats = measure(ctx, samples, "measuring the residual");
+    if (!stats) {
+        return session.fail(stats.error());
+    }
+    CalibrationRecord record = session.new_record("verify");
+    record.samples_per_face = samples;
+    record.faces.push_back(face_average(face, *stats));
+    record.noise_g = stats->stddev();
+    record.as_found_offset_g = flat_offset(stats->mean(), face);
+    record.part_offset_g = remove_register_offset(record.as_found_offset_g, session.as_found());
+    record.residual_g = record.as_found_offset_g;
+    record.as_left_lsb = session.as_found();
+    session.notes().push_back(fmt::format(
+        "{} up; the vertical axis's residual includes its sensitivity error", face.name()));
+    record.checks = check_limits(
+        Measurements{record.part_offset_g, record.noise_g, record.residual_g, std::nullopt},
+        options.limits);
+    record.pass = all_pass(record.checks);
+    record.notes = session.notes();
+    if (auto done = session.complete(); !done) {
+        return done.error();
+    }
+    return record;
+}
+
+Result<CalibrationRecord> run_six_operator(const ProcedureEnv& env, const ProcedureOptions& options,
+                                           const Persist& persist) {
+    auto begun = Session::begin(env, options);
+    if (!begun) {
+        return begun.error();
+    }
+    Session& session = *begun;
+    const SamplingContext ctx = session.sampling();
+    SixProgress progress;
+    CalibrationRecord record = session.new_record("six");
+    std::optional<std::size_t> samples;
+    Face last_face = options.face;
+    while (true) {
+        const std::vector<Face> remaining = remaining_faces(progress.part_readings);
+        if (remaining.empty()) {
+            break;
+        }
+        env.feedback.prompt(
+            fmt::format("turn the board so one of these faces is up: {} ({} of 6 "
+                        "done)",
+                        face_list(remaining), 6 - remaining.size()));
+        auto pose = wait_until_still(ctx, [&](const StillPose& p) -> std::string {
+            if (!p.face) {
+                return "a face up (the board is between faces)";
+            }
+            if (progress.part_readings[face_index(*p.face)]) {
+                return fmt::format("{} is done; turn it to {}", p.face->name(),
+                                   face_list(remaining));
+            }
+            return {};
+        });
+        if (!pose) {
+            return session.fail(pose.error());
+        }
+        if (!samples) {
+            note_quantisation(session, pose->noise_g);
+            samples = session.samples_for(pose->noise_g);
+            record.samples_per_face = *samples;
+        }
+        const Face face = *pose->face;
+        env.feedback.status(fmt::format("{} is up and still: measuring", face.name()));
+        auto stats = measure(ctx, *samples, fmt::format("averaging face {}", face.name()));
+        if (!stats) {
+            return session.fail(stats.error());
+        }
+        const std::optional<Face> seen = detect_face(stats->mean());
+        if (!seen || *seen != face) {
+            return session.fail(make_error(
+                ErrorKind::procedure,
+                fmt::format("the board left face {} while it was measured", face.name())));
+        }
+        const std::size_t i = face_index(face);
+        progress.part_readings[i] = remove_register_offset(stats->mean(), session.as_found());
+        progress.noise[i] = stats->stddev();
+        progress.samples[i] = stats->count();
+        record.faces.push_back(face_average(face, *stats));
+        last_face = face;
+    }
+    return finish_six(env, options, persist, session, progress, last_face, std::move(record));
+}
+
+Result<FixtureStep> run_six_fixture(const ProcedureEnv& env, const ProcedureOptions& options,
+                                    Face face, std::optional<SixPositionState> state,
+                                    const Persist& persist) {
+    auto begun = Session::begin(env, options);
+    if (!begun) {
+        return begun.error();
+    }
+    Session& session = *begun;
+    const SamplingContext ctx = session.sampling();
+    if (!state) {
+        state = SixPositionState{};
+        state->store_key = env.device.info().store_key;
+        state->started_at = options.timestamp;
+        state->as_found_lsb = session.as_found();
+        state->counts_per_g = session.counts_per_g();
+    } else if (state->counts_per_g != session.counts_per_g()) {
+        return session.fail(make_error(
+            ErrorKind::usage,
+            fmt::format("the saved faces were measured at {} counts/g, the device now gives {}; "
+                        "start over with `six --clear`",
+                        state->counts_per_g, session.counts_per_g())));
+    }
+    auto pose = wait_until_still(ctx, any_still_pose());
+    if (!pose) {
+        return session.fail(pose.error());
+    }
+    if (!pose->face || *pose->face != face) {
+        return session.fail(make_error(
+            ErrorKind::procedure,
+            fmt::format("wrong face: {} is up, expected {}",
+                        pose->face ? pose->face->name() : std::string("no face"), face.name())));
+    }
+    note_quantisation(session, pose->noise_g);
+    const std::size_t samples = session.samples_for(pose->noise_g);
+    auto stats = measure(ctx, samples, fmt::format("averaging face {}", face.name()));
+    if (!stats) {
+        return session.fail(stats.error());
+    }
+    const std::size_t i = face_index(face);
+    if (state->part_reading_g[i]) {
+        session.notes().push_back(fmt::format("face {} measured again", face.name()));
+    }
+    state->part_reading_g[i] = remove_register_offset(stats->mean(), session.as_found());
+    state->noise_g[i] = stats->stddev();
+    state->samples[i] = stats->count();
+
+    FixtureStep step;
+    step.state = *state;
+    CalibrationRecord record = session.new_record("six");
+    record.samples_per_face = samples;
+    SixProgress progress;
+    for (const Face& f : all_faces) {
+        const std::size_t k = face_index(f);
+        progress.part_readings[k] = state->part_reading_g[k];
+        progress.noise[k] = state->noise_g[k];
+        progress.samples[k] = state->samples[k];
+        if (state->part_reading_g[k]) {
+            // Raw averages as read: the part's reading with the registers of that call.
+            record.faces.push_back(FaceAverage{f.name(), *state->part_reading_g[k],
+                                               state->noise_g[k], state->samples[k]});
+        }
+    }
+    const std::vector<Face> remaining = remaining_faces(progress.part_readings);
+    if (!remaining.empty()) {
+        record.procedure = "six --face";
+        record.noise_g = stats->stddev();
+        record.notes = session.notes();
+        record.notes.push_back(
+            fmt::format("face {} recorded; remaining: {}", face.name(), face_list(remaining)));
+        record.checks = check_limits(Measurements{{}, record.noise_g, std::nullopt, std::nullopt},
+                                     options.limits);
+        record.pass = all_pass(record.checks);
+        if (auto done = session.complete(); !done) {
+            return done.error();
+        }
+        step.record = std::move(record);
+        return step;
+    }
+    // The first call's registers are the as-found values of the whole procedure.
+    record.as_found_lsb = state->as_found_lsb;
+    auto finished = finish_six(env, options, persist, session, progress, face, std::move(record));
+    if (!finished) {
+        return finished.error();
+    }
+    step.record = std::move(finished).value();
+    step.complete = true;
+    return step;
+}
+
+}  // namespace accelcal

@@ -1,0 +1,67 @@
+// The calibration procedures, on any AccelDevice: flat, six-position (operator and fixture
+// modes), zero and verify. Each one leaves the device's settings as found, and its calibbias
+// as found unless it completes and passes.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "accelcal/limits.hpp"
+#include "accelcal/record.hpp"
+#include "accelcal/store_format.hpp"
+#include "app/cancel.hpp"
+#include "app/feedback.hpp"
+#include "device/device.hpp"
+
+namespace accelcal {
+
+enum class SixMethod { mean_of_zero_g_faces, midpoint };
+
+struct ProcedureOptions {
+    Limits limits;
+    std::optional<std::size_t> samples;  // per measurement; default from the measured noise
+    std::optional<double> odr;           // default: 100 Hz where the device has it
+    Face face{Axis::z, +1};
+    std::chrono::milliseconds timeout{60000};
+    SixMethod six_method = SixMethod::mean_of_zero_g_faces;
+    std::string serial;
+    std::string tool_version;
+    std::string timestamp;
+    // The default N keeps noise under this at `noise_sigmas` sigma.
+    double noise_target_g = 0.0002;
+    double noise_sigmas = 3.0;
+    std::size_t max_samples = 20000;
+};
+
+struct ProcedureEnv {
+    AccelDevice& device;
+    Feedback& feedback;
+    const CancelToken& cancel;
+};
+
+// Called with the finished, passing record before the new calibbias is committed; an error
+// here rolls the registers back.
+using Persist = std::function<Result<void>(const CalibrationRecord&)>;
+
+Result<CalibrationRecord> run_flat(const ProcedureEnv& env, const ProcedureOptions& options,
+                                   const Persist& persist);
+Result<CalibrationRecord> run_zero(const ProcedureEnv& env, const ProcedureOptions& options,
+                                   const Persist& persist);
+Result<CalibrationRecord> run_verify(const ProcedureEnv& env, const ProcedureOptions& options);
+Result<CalibrationRecord> run_six_operator(const ProcedureEnv& env, const ProcedureOptions& options,
+                                           const Persist& persist);
+
+struct FixtureStep {
+    CalibrationRecord record;
+    SixPositionState state;  // to keep for the next call, unless complete
+    bool complete = false;
+};
+
+Result<FixtureStep> run_six_fixture(const ProcedureEnv& env, const ProcedureOptions& options,
+                                    Face face, std::optional<SixPositionState> state,
+                                    const Persist& persist);
+
+}  // namespace accelcal

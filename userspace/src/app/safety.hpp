@@ -1,0 +1,59 @@
+// Guards that put a device back as it was found unless the procedure completes.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "device/device.hpp"
+
+namespace accelcal {
+
+// The device's ODR, range and oversampling mode, restored when the guard ends.
+class SettingsGuard {
+  public:
+    static Result<SettingsGuard> capture(AccelDevice& device);
+    SettingsGuard(SettingsGuard&& other) noexcept;
+    SettingsGuard& operator=(SettingsGuard&&) = delete;
+    SettingsGuard(const SettingsGuard&) = delete;
+    ~SettingsGuard();
+
+    Result<void> restore();
+
+  private:
+    SettingsGuard(AccelDevice& device, double scale, double odr, std::optional<int> oversampling)
+        : device_(&device), scale_(scale), odr_(odr), oversampling_(oversampling) {}
+
+    AccelDevice* device_;
+    double scale_;
+    double odr_;
+    std::optional<int> oversampling_;
+    bool restored_ = false;
+};
+
+// The as-found calibbias, written back unless commit() is called.
+class CalibbiasGuard {
+  public:
+    static Result<CalibbiasGuard> capture(AccelDevice& device);
+    CalibbiasGuard(CalibbiasGuard&& other) noexcept;
+    CalibbiasGuard& operator=(CalibbiasGuard&&) = delete;
+    CalibbiasGuard(const CalibbiasGuard&) = delete;
+    ~CalibbiasGuard();
+
+    const Triple& as_found() const { return as_found_; }
+    Result<void> write(const Triple& lsb);
+    void commit() { committed_ = true; }
+    Result<void> rollback();
+
+  private:
+    CalibbiasGuard(AccelDevice& device, Triple as_found) : device_(&device), as_found_(as_found) {}
+
+    AccelDevice* device_;
+    Triple as_found_;
+    bool written_ = false;
+    bool committed_ = false;
+};
+
+// Keeps the first error and appends the outcome of a cleanup step to it.
+Error with_cleanup(Error primary, const Result<void>& cleanup, std::string_view cleanup_name);
+
+}  // namespace accelcal

@@ -1,0 +1,39 @@
+// Measuring on a device: averaging, waiting for stillness, and the face check.
+#pragma once
+
+#include <chrono>
+#include <optional>
+
+#include "accelcal/stats.hpp"
+#include "accelcal/stillness.hpp"
+#include "app/cancel.hpp"
+#include "app/feedback.hpp"
+#include "device/device.hpp"
+
+namespace accelcal {
+
+struct SamplingContext {
+    AccelDevice& device;
+    Feedback& feedback;
+    const CancelToken& cancel;
+    int counts_per_g;
+    double max_noise_g;
+    std::chrono::milliseconds timeout;
+    std::size_t window_samples;
+};
+
+// Averages `count` samples; fails if the board moves meanwhile (judged window by window).
+Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::string_view what);
+
+struct StillPose {
+    Vec3 mean_g{};
+    double noise_g = 0.0;  // the measured noise floor, per sample
+    std::optional<Face> face;
+};
+
+// Waits until the board is still and `accept` says yes to its pose; shows what it waits for.
+// `accept` returns an empty string to accept, or what it is waiting for instead.
+using PoseFilter = std::function<std::string(const StillPose&)>;
+Result<StillPose> wait_until_still(const SamplingContext& ctx, const PoseFilter& accept);
+
+}  // namespace accelcal

@@ -1,0 +1,70 @@
+// The small interface the procedures use to reach an accelerometer. Backends: libiio
+// (iio_backend.cpp, the only file that includes <iio.h>) and a fake for the tests.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "accelcal/record.hpp"
+#include "accelcal/result.hpp"
+#include "accelcal/vec3.hpp"
+
+namespace accelcal {
+
+enum class SamplingPath { buffer, raw_reads };
+
+// Receives one sample in output counts; an error stops the sampling and is returned.
+using SampleSink = std::function<Result<void>(const Triple& counts)>;
+
+class AccelDevice {
+  public:
+    virtual ~AccelDevice() = default;
+
+    virtual const DeviceInfo& info() const = 0;
+
+    // m/s^2 per count, as IIO reports it.
+    virtual Result<double> scale() = 0;
+    virtual Result<std::vector<double>> scale_available() = 0;
+    virtual Result<void> set_scale(double scale) = 0;
+
+    virtual Result<double> sampling_frequency() = 0;
+    virtual Result<std::vector<double>> sampling_frequency_available() = 0;
+    virtual Result<void> set_sampling_frequency(double hz) = 0;
+
+    // Drivers without the attribute report has_oversampling() false.
+    virtual bool has_oversampling() = 0;
+    virtual Result<int> oversampling_ratio() = 0;
+    virtual Result<std::vector<int>> oversampling_ratio_available() = 0;
+    virtual Result<void> set_oversampling_ratio(int ratio) = 0;
+
+    // OFF register values, -128..127 LSB of 1/512 g.
+    virtual Result<Triple> calibbias() = 0;
+    virtual Result<void> set_calibbias(Axis axis, int lsb) = 0;
+
+    virtual Result<Triple> raw() = 0;
+
+    // `count` consecutive samples, through a buffer where the device has one.
+    virtual Result<void> sample(std::size_t count, const SampleSink& sink) = 0;
+    virtual SamplingPath sampling_path() const = 0;
+    // Why sampling fell back to raw reads, if it did.
+    virtual std::string sampling_note() const { return {}; }
+};
+
+class DeviceContext {
+  public:
+    virtual ~DeviceContext() = default;
+    virtual std::vector<DeviceInfo> accelerometers() = 0;
+    // By id, name or label; an empty selector means the only accelerometer there is.
+    virtual Result<std::unique_ptr<AccelDevice>> open(std::string_view selector) = 0;
+};
+
+// `local:` or `ip:HOST[:PORT]` or any other libiio URI.
+Result<std::unique_ptr<DeviceContext>> open_iio_context(const std::string& uri);
+
+// label, else bus and address, else name.
+std::string stable_store_key(const DeviceInfo& info);
+
+}  // namespace accelcal

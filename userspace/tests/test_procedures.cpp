@@ -1,0 +1,325 @@
+#include <cmath>
+#include <random>
+
+#include <catch2/catch_approx.hpp>
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/generators/catch_generators.hpp>
+
+#include "accelcal/conversions.hpp"
+#include "app/procedures.hpp"
+#include "device/fake_device.hpp"
+
+using namespace accelcal;
+
+namespace {
+
+struct Bench {
+    explicit Bench(int bits = 14, unsigned seed = 1) : device(bits, seed) {}
+    FakeDevice device;
+    SilentFeedback feedback;
+    CancelToken cancel;
+    ProcedureOptions options = [] {
+        ProcedureOptions o;
+        o.timeout = std::chrono::milliseconds(3000);
+        return o;
+    }();
+    int persisted = 0;
+    Persist persist = [this](const CalibrationRecord&) -> Result<void> {
+        ++persisted;
+        return success();
+    };
+    ProcedureEnv env() { return ProcedureEnv{device, feedback, cancel}; }
+};
+
+double max_abs_mg(const Vec3& v) {
+    return 1e3 * std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])});
+}
+
+Vec3 random_bias(unsigned seed, double max_g) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> d(-max_g, max_g);
+    return {d(rng), d(rng), d(rng)};
+}
+
+void check_settings_restored(FakeDevice& device, double scale, double odr, int osr) {
+    CHECK(*device.scale() == scale);
+    CHECK(*device.sampling_frequency() == odr);
+    CHECK(*device.oversampling_ratio() == osr);
+}
+
+}  // namespace
+
+TEST_CASE("flat calibrates every resolution to within 1.25 mg", "[procedures][flat]") {
+    const int bits = GENERATE(14, 12, 10);
+    const unsigned seed = GENERATE(1u, 2u, 3u);
+    Bench bench(bits, seed);
+    bench.device.physics.bias_g = random_bias(seed * 17, 0.1);
+    bench.device.physics.noise_g = bits == 10 ? 0.003 : 0.001;
+    const double user_scale = *bench.device.scale();
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK(record->pass);
+    CHECK(bench.persisted == 1);
+    CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+    REQUIRE(record->as_left_lsb.has_value());
+    CHECK(*record->as_left_lsb == *bench.device.calibbias());
+    CHECK(record->counts_per_g == (1 << (bits - 2)));  // calibrated at 2 g
+    check_settings_restored(bench.device, user_scale, 50.0, 4);
+}
+
+TEST_CASE("flat starts from the current calibbias without clearing it", "[procedures][flat]") {
+    Bench bench(12, 4);
+    bench.device.physics.bias_g = {0.031, -0.044, 0.012};
+    REQUIRE(bench.device.set_calibbias(Axis::x, 40).ok());
+    REQUIRE(bench.device.set_calibbias(Axis::y, -90).ok());
+    bench.device.calibbias_history.clear();
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK(record->as_found_lsb == Triple{40, -90, 0});
+    CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+    // No write ever zeroed the registers on the way.
+    for (const Triple& t : bench.device.calibbias_history) {
+        CHECK(t != Triple{0, 0, 0});
+    }
+}
+
+TEST_CASE("flat with another face up", "[procedures][flat]") {
+    Bench bench(14, 5);
+    bench.device.physics.gravity_g = {0.0, -1.0, 0.0};
+    bench.device.physics.bias_g = {-0.02, 0.05, 0.015};
+    bench.options.face = Face{Axis::y, -1};
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+}
+
+TEST_CASE("the default sample count follows the measured noise", "[procedures][flat]") {
+    Bench quiet(14, 6);
+    quiet.device.physics.noise_g = 0.0005;
+    Bench noisy(14, 6);
+    noisy.device.physics.noise_g = 0.002;
+    auto a = run_flat(quiet.env(), quiet.options, quiet.persist);
+    auto b = run_flat(noisy.env(), noisy.options, noisy.persist);
+    REQUIRE(a.ok());
+    REQUIRE(b.ok());
+    // N = (3 sigma / 0.2 mg)^2: 4x the noise is about 16x the samples.
+    CHECK(a->samples_per_face < 100);
+    CHECK(b->samples_per_face > 700);
+    CHECK(b->samples_per_face < 1100);
+}
+
+TEST_CASE("a failed register write restores the as-found calibbias", "[procedures][rollback]") {
+    const int nth = GENERATE(1, 2, 3);
+    Bench bench(14, 7);
+    bench.device.physics.bias_g = {0.05, 0.02, -0.03};
+    REQUIRE(bench.device.set_calibbias(Axis::z, 9).ok());
+    const Triple as_found = *bench.device.calibbias();
+    const double user_scale = *bench.device.scale();
+    bench.device.fail_calibbias_write_nth = nth;
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE_FALSE(record.ok());
+    CHECK(record.error().kind == ErrorKind::device);
+    CHECK(record.error().message.find("restoring the as-found calibbias: done") !=
+          std::string::npos);
+    CHECK(*bench.device.calibbias() == as_found);
+    CHECK(bench.persisted == 0);
+    check_settings_restored(bench.device, user_scale, 50.0, 4);
+}
+
+TEST_CASE("a device error while re-measuring restores the as-found calibbias",
+          "[procedures][rollback]") {
+    Bench bench(12, 8);
+    bench.device.physics.bias_g = {0.05, 0.02, -0.03};
+    bench.device.on_sample = [&](std::size_t, FakeDevice::Physics&) {
+        if (!bench.device.calibbias_history.empty()) {
+            bench.device.fail_sampling = true;
+        }
+    };
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE_FALSE(record.ok());
+    CHECK(*bench.device.calibbias() == Triple{0, 0, 0});
+    CHECK_FALSE(bench.device.calibbias_history.empty());
+}
+
+TEST_CASE("a failure to save the calibration rolls the registers back", "[procedures][rollback]") {
+    Bench bench(12, 9);
+    bench.device.physics.bias_g = {0.05, 0.02, -0.03};
+    bench.persist = [](const CalibrationRecord&) -> Result<void> {
+        return make_error(ErrorKind::store, "disk full");
+    };
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE_FALSE(record.ok());
+    CHECK(record.error().kind == ErrorKind::store);
+    CHECK(*bench.device.calibbias() == Triple{0, 0, 0});
+}
+
+TEST_CASE("Ctrl-C after the write restores the as-found calibbias", "[procedures][rollback]") {
+    Bench bench(14, 10);
+    bench.device.physics.bias_g = {0.05, 0.02, -0.03};
+    bench.device.on_sample = [&](std::size_t, FakeDevice::Physics&) {
+        if (!bench.device.calibbias_history.empty()) {
+            bench.cancel.cancel();
+        }
+    };
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE_FALSE(record.ok());
+    CHECK(record.error().kind == ErrorKind::procedure);
+    CHECK(record.error().message.find("interrupted") != std::string::npos);
+    CHECK(*bench.device.calibbias() == Triple{0, 0, 0});
+}
+
+TEST_CASE("a board that moves while measured is refused", "[procedures][motion]") {
+    Bench bench(14, 11);
+    // Still long enough to pass the wait, then it starts to tilt.
+    bench.device.on_sample = [](std::size_t n, FakeDevice::Physics& p) {
+        if (n > 200) {
+            const double a = 0.0005 * static_cast<double>(n - 200);
+            p.gravity_g = {std::sin(a), 0.0, std::cos(a)};
+        }
+    };
+    bench.options.samples = 400;
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE_FALSE(record.ok());
+    CHECK(record.error().kind == ErrorKind::procedure);
+    CHECK(record.error().message.find("not still") != std::string::npos);
+    CHECK(bench.device.calibbias_history.empty());
+}
+
+TEST_CASE("a vibrating board is refused after the timeout", "[procedures][motion]") {
+    Bench bench(14, 12);
+    bench.device.physics.vibration_g = 0.05;
+    bench.options.timeout = std::chrono::milliseconds(300);
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE_FALSE(record.ok());
+    CHECK(record.error().kind == ErrorKind::procedure);
+    CHECK(record.error().message.find("vibrating") != std::string::npos);
+    CHECK(bench.device.calibbias_history.empty());
+}
+
+TEST_CASE("flat refuses the wrong face", "[procedures][flat]") {
+    Bench bench(14, 13);
+    bench.device.physics.gravity_g = {1.0, 0.0, 0.0};
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE_FALSE(record.ok());
+    CHECK(record.error().message.find("wrong face: +X is up, expected +Z") != std::string::npos);
+    CHECK(bench.device.calibbias_history.empty());
+}
+
+TEST_CASE("an offset beyond the register is refused with axis and value", "[procedures][range]") {
+    Bench bench(12, 14);
+    bench.device.physics.bias_g = {0.01, 0.3, 0.0};
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE_FALSE(record.ok());
+    CHECK(record.error().kind == ErrorKind::range);
+    CHECK(record.error().message.find("axis Y needs an offset of -30") != std::string::npos);
+    CHECK(bench.device.calibbias_history.empty());
+}
+
+TEST_CASE("failed limits leave the as-found calibbias and save nothing", "[procedures][limits]") {
+    Bench bench(14, 15);
+    bench.device.physics.bias_g = {0.05, 0.02, -0.03};
+    bench.options.limits.max_offset_mg = 20.0;
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK_FALSE(record->pass);
+    CHECK(bench.persisted == 0);
+    CHECK(*bench.device.calibbias() == Triple{0, 0, 0});
+}
+
+TEST_CASE("zero makes a tilted pose read as flat", "[procedures][zero]") {
+    Bench bench(14, 16);
+    const double tilt = 10.0 * 3.14159265358979 / 180.0;
+    bench.device.physics.gravity_g = {0.0, std::sin(tilt), std::cos(tilt)};
+    auto record = run_zero(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK(record->pass);
+    // Y absorbed sin(10 deg) = 173.6 mg: -89 LSB.
+    CHECK((*record->as_left_lsb)[1] == -89);
+    REQUIRE(record->residual_g.has_value());
+    CHECK(max_abs_mg(*record->residual_g) <= 1.25);
+}
+
+TEST_CASE("zero at the note's 15 degrees exceeds the register on one axis", "[procedures][zero]") {
+    Bench bench(14, 17);
+    const double tilt = 15.0 * 3.14159265358979 / 180.0;
+    bench.device.physics.gravity_g = {0.0, std::sin(tilt), std::cos(tilt)};
+    auto record = run_zero(bench.env(), bench.options, bench.persist);
+    REQUIRE_FALSE(record.ok());
+    CHECK(record.error().kind == ErrorKind::range);
+    CHECK(record.error().message.find("axis Y needs an offset of -258.") != std::string::npos);
+    CHECK(bench.device.calibbias_history.empty());
+}
+
+TEST_CASE("verify measures without writing", "[procedures][verify]") {
+    Bench bench(14, 18);
+    bench.device.physics.bias_g = {0.004, 0.0, 0.0};
+    bench.options.limits.max_residual_mg = 2.0;
+    auto record = run_verify(bench.env(), bench.options);
+    REQUIRE(record.ok());
+    CHECK_FALSE(record->pass);
+    CHECK((*record->residual_g)[0] * 1e3 == Catch::Approx(4.0).margin(0.3));
+    CHECK(bench.device.calibbias_history.empty());
+}
+
+namespace {
+
+// Turns the board to the next face every `dwell` samples, through a tilt in between.
+void rotate_through_faces(FakeDevice& device, std::size_t dwell) {
+    device.on_sample = [dwell](std::size_t n, FakeDevice::Physics& p) {
+        static constexpr std::array<Face, 6> order{Face{Axis::z, +1}, Face{Axis::x, -1},
+                                                   Face{Axis::y, +1}, Face{Axis::z, -1},
+                                                   Face{Axis::x, +1}, Face{Axis::y, -1}};
+        const std::size_t step = std::min<std::size_t>(n / dwell, 5);
+        const bool turning = step < 5 && n % dwell < dwell / 10 && n >= dwell;
+        p.gravity_g = turning ? Vec3{0.577, 0.577, 0.577} : order[step].gravity();
+    };
+}
+
+}  // namespace
+
+TEST_CASE("six-position operator mode follows the board face by face", "[procedures][six]") {
+    Bench bench(14, 19);
+    bench.device.physics.bias_g = {0.025, -0.04, 0.06};
+    bench.device.physics.gain = {1.02, 0.985, 1.01};
+    rotate_through_faces(bench.device, 3000);
+    auto record = run_six_operator(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK(record->pass);
+    CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+    REQUIRE(record->six.has_value());
+    CHECK(record->six->sensitivity[0] == Catch::Approx(1.02).margin(0.001));
+    CHECK(record->six->sensitivity[1] == Catch::Approx(0.985).margin(0.001));
+    CHECK(record->six->offset_midpoint[2] == Catch::Approx(0.06).margin(0.0005));
+    REQUIRE(record->lsq.has_value());
+    CHECK(record->lsq->model.matrix[2][2] == Catch::Approx(1.01).margin(0.001));
+    CHECK(record->faces.size() == 7);
+}
+
+TEST_CASE("six-position fixture mode keeps faces between calls", "[procedures][six]") {
+    Bench bench(12, 20);
+    bench.device.physics.bias_g = {-0.03, 0.02, 0.05};
+    std::optional<SixPositionState> state;
+    const std::array<Face, 6> order{Face{Axis::x, +1}, Face{Axis::z, -1}, Face{Axis::y, +1},
+                                    Face{Axis::x, -1}, Face{Axis::y, -1}, Face{Axis::z, +1}};
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        bench.device.physics.gravity_g = order[k].gravity();
+        auto step = run_six_fixture(bench.env(), bench.options, order[k], state, bench.persist);
+        REQUIRE(step.ok());
+        CHECK(step->complete == (k == 5));
+        if (k < 5) {
+            CHECK(bench.device.calibbias_history.empty());
+        }
+        state = step->state;
+    }
+    CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+    CHECK(bench.persisted == 1);
+}
+
+TEST_CASE("fixture mode refuses the wrong face and keeps the state", "[procedures][six]") {
+    Bench bench(12, 21);
+    bench.device.physics.gravity_g = {0.0, 0.0, 1.0};
+    auto step =
+        run_six_fixture(bench.env(), bench.options, Face{Axis::x, +1}, std::nullopt, bench.persist);
+    REQUIRE_FALSE(step.ok());
+    CHECK(step.error().message.find("wrong face: +Z is up, expected +X") != std::string::npos);
+}
