@@ -1,0 +1,102 @@
+# The 8451's FIFO (fill and circular modes, watermark, overflow, count, the
+# burst that drains it), determinism with a fixed seed, and the noise model's
+# standard deviation at two ODR/mode settings.
+. /bench/tests/lib/bench.sh
+. /bench/tests/suites/chipsim/common.inc
+
+A=0x1c
+fcnt() { echo $(($(rd $A 0x00) & 63)); }
+fifo_full() { [ "$(fcnt)" -eq 32 ]; }
+
+# fill_and_stop F_SETUP CTRL1: FIFO cleared, part active until 32 samples, standby.
+fill_and_stop() {
+	wr $A 0x2a 0 && wr $A 0x09 0 && wr $A 0x09 "$1" && wr $A 0x2a "$2" || return 1
+	wait_for 10 fifo_full || return 1
+	wr $A 0x2a 0
+}
+
+# drain N: N samples in one burst, printed as signed counts.
+drain() {
+	burst $A 0x01 $((6 * $1)) | awk '{
+		for (i = 1; i < NF; i += 2) {
+			v = $i * 256 + $(i + 1); if (v >= 32768) v -= 65536
+			printf "%s%d", (i > 1 ? " " : ""), v / 4
+		}
+		print ""
+	}'
+}
+
+chip_load parts=8451,8452 addrs=0x1c,0x1d || exit 1
+sim_set 0 noise_ug_rthz 0 0
+
+check "fill mode stops at 32 samples" fill_and_stop 0x94 0x01
+st=$(rd $A 0x00)
+check_eq "F_STATUS: overflow, watermark (20), count 32" $((0x80 | 0x40 | 32)) "$st"
+check_eq "F_STATUS read cleared F_OVF" $((0x40 | 32)) "$(rd $A 0x00)"
+check_eq "fill mode overwrote nothing" 0 "$(sim_counter 0 samples_overwritten)"
+d=$(drain 10)
+check_eq "a 60-byte burst drains 10 samples of +Z" \
+	"$(for i in 1 2 3 4 5 6 7 8 9 10; do printf '0 0 4096 '; done | sed 's/ $//')" "$d"
+check_eq "22 samples left, watermark still reached" $((0x40 | 22)) "$(rd $A 0x00)"
+drain 3 >/dev/null
+check_eq "19 left: below the watermark" 19 "$(rd $A 0x00)"
+set -- $(burst $A 0x05 3)
+check_eq "F_READ off: after Z_LSB the address wraps to X_MSB" "64 0 0" "$*"
+check_eq "that burst popped one sample" 18 "$(fcnt)"
+wr $A 0x2a 0x02
+set -- $(burst $A 0x01 6)
+check_eq "F_READ: 6 bytes are X/Y/Z MSB of two samples" "0 0 64 0 0 64" "$*"
+check_eq "... and popped two" 16 "$(fcnt)"
+wr $A 0x2a 0
+drain 16 >/dev/null
+check_eq "drained FIFO counts 0" 0 "$(rd $A 0x00)"
+check_eq "an empty FIFO reads zeros" "0 0 0" "$(drain 1)"
+
+wr $A 0x2d 0x40
+check "circular mode fills" fill_and_stop 0x40 0x01
+check "circular mode kept overwriting" test "$(sim_counter 0 samples_overwritten)" -gt 0
+check_eq "INT_SOURCE shows SRC_FIFO" $((0x40)) "$(rd $A 0x0c)"
+check_eq "F_STATUS: overflow, count 32" $((0x80 | 32)) "$(rd $A 0x00)"
+check_eq "reading F_STATUS cleared SRC_FIFO" 0 "$(rd $A 0x0c)"
+gen=$(sim_counter 0 samples_generated)
+check "samples_generated counts every conversion" test "$gen" -ge 32
+check_eq "the 8452 has no F_SETUP" 0 "$(wr 0x1d 0x09 0x40 && rd 0x1d 0x09)"
+check_eq "the 8452 STATUS stays the data status" 0 "$(rd 0x1d 0x00)"
+
+# determinism: the same seed and register writes give the same samples
+sim_set 0 noise_ug_rthz 126 99
+capture() { # SEED
+	sim_set 0 seed "$1" && fill_and_stop 0x80 0x09 && drain 32 | md5sum | cut -d' ' -f1
+}
+run1=$(capture 42)
+run2=$(capture 42)
+run3=$(capture 43)
+check "a seeded run captured 32 samples" test -n "$run1"
+check_eq "seed 42 twice: the same 32 samples" "$run1" "$run2"
+check "seed 43 gives other samples" test "$run1" != "$run3"
+check_eq "seed reads back" 43 "$(sim_get 0 seed)"
+
+# noise: variance of X and Y over four FIFO fills (256 values: the estimate's
+# own spread is sqrt(2/256) = 9 %, so 35 % is a 4-sigma bound), against
+# (density^2 * 800 / OSR) in counts^2 at 2 g (4096 counts/g), plus 1/12 for
+# the quantization.
+noise_var() { # CTRL1 CTRL2
+	wr $A 0x2b "$2"
+	for i in 1 2 3 4; do
+		fill_and_stop 0x80 "$1" || return 1
+		drain 32
+	done | awk '{ for (i = 1; i <= NF; i += 3) { s += $i + $(i + 1); q += $i * $i + $(i + 1) * $(i + 1); n += 2 } }
+		END { m = s / n; printf "%.3f\n", q / n - m * m }'
+}
+expect_var() { # DENSITY OSR
+	awk -v d="$1" -v o="$2" 'BEGIN { s = d * 4096 / 1e6; printf "%.3f\n", s * s * 800 / o + 1 / 12 }'
+}
+v=$(noise_var 0x09 0x00)
+e=$(expect_var 126 4)
+check_near "normal mode at 400 Hz: variance $v counts^2 (model $e)" "$e" "$v" "$(awk -v e="$e" 'BEGIN { print e * 0.35 }')"
+v=$(noise_var 0x25 0x02)
+e=$(expect_var 99 32)
+check_near "LNOISE, high resolution at 50 Hz: variance $v (model $e)" "$e" "$v" "$(awk -v e="$e" 'BEGIN { print e * 0.35 }')"
+sim_unload
+dmesg_clean "no kernel warnings"
+bench_end
