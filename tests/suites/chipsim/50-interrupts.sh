@@ -1,0 +1,122 @@
+# Interrupt sources and their latch-and-clear rules (DRDY, FF_MT, TRANSIENT),
+# routing to INT1/INT2, and the emulated lines: edge and level requests, the
+# storm guard, and a trigger type that IPOL makes active at idle.
+# irq_test stands in for a driver: a oneshot threaded handler that only counts.
+. /bench/tests/lib/bench.sh
+. /bench/tests/suites/chipsim/common.inc
+
+A=0x1c
+c() { sim_counter 0 "$1"; }
+int_src() { rd $A 0x0c; }
+src_has() { [ $(($(int_src) & $1)) -ne 0 ]; }
+handled_at_least() { [ "$(c irq_test_handled)" -ge "$1" ]; }
+at_least() { [ "$(c "$1")" -ge "$2" ]; } # COUNTER N
+
+chip_load parts=8451 int_pins=3 || exit 1
+sim_set 0 noise_ug_rthz 0 0
+check "both pins have an irq" test "$(sim_info 0 int1_irq)" -gt 0 -a "$(sim_info 0 int2_irq)" -gt 0
+
+# DRDY: latched until the data is read
+standby_write $A 0x39 0x2d 0x01 0x2e 0x01
+check "DRDY appears in INT_SOURCE" wait_for 3 src_has 1
+burst $A 0x01 6 >/dev/null
+check_eq "reading X/Y/Z cleared SRC_DRDY" 0 "$(int_src)"
+standby_write $A 0x39 0x2d 0x00
+check "a data sample is ready" wait_for 3 drdy $A
+check_eq "a disabled source stays out of INT_SOURCE" 0 "$(int_src)"
+check_eq "no consumer, no interrupts" "0 0" "$(c irqs_int1) $(c irqs_int2)"
+
+# edge-falling on the default active-low line: one interrupt per assertion
+standby_write $A 0x00 0x2d 0x01 0x2e 0x01
+burst $A 0x01 6 >/dev/null
+sim_set 0 reset_counters 1
+check "irq_test takes edge-falling" sim_set 0 irq_test edge-falling
+check_eq "irq_test reads back" edge-falling "$(sim_get 0 irq_test)"
+wr $A 0x2a 0x29
+check "the first sample interrupts" wait_for 3 handled_at_least 1
+sleep 0.5
+check_eq "an unread sample keeps the line low: no second edge" 1 "$(c irqs_int1)"
+for n in 2 3; do
+	burst $A 0x01 6 >/dev/null
+	check "read, next sample: interrupt $n" wait_for 3 handled_at_least $n
+done
+check_eq "DRDY routed to INT1 never reached INT2" 0 "$(c irqs_int2)"
+wr $A 0x2a 0
+
+# level-low with a source nobody clears: the line re-fires on every unmask
+sim_set 0 reset_counters 1
+sim_set 0 irq_test level-low
+wr $A 0x2a 0x29
+check "an uncleared level line trips the storm guard" wait_for 5 at_least irq_storms 1
+check "the oneshot thread ran on every re-fire" test "$(c irq_test_handled)" -ge 1000
+check "one interrupt per fire, counted" test "$(c irqs_int1)" -ge "$(c irq_test_handled)"
+wr $A 0x2a 0
+burst $A 0x01 6 >/dev/null
+sim_set 0 irq_test none
+
+# level-high while IPOL=0 and nothing enabled: active at idle
+standby_write $A 0x00 0x2d 0x00
+sim_set 0 reset_counters 1
+sim_set 0 irq_test level-high
+check_eq "level-high against IPOL=0 is counted as active at idle" 2 "$(c irq_idle_active)"
+check "and storms" wait_for 5 at_least irq_storms 1
+sim_set 0 irq_test none
+wr $A 0x2c 0x02
+sim_set 0 irq_test level-high
+n1=$(c irqs_int1)
+sleep 0.3
+check_eq "with IPOL=1 level-high is quiet at idle" "$n1" "$(c irqs_int1)"
+sim_set 0 irq_test none
+
+# routing to INT2
+standby_write $A 0x00 0x2c 0x00 0x2d 0x01 0x2e 0x00
+burst $A 0x01 6 >/dev/null
+sim_set 0 reset_counters 1
+sim_set 0 irq_test edge-falling
+wr $A 0x2a 0x29
+check "CTRL_REG5=0 routes DRDY to INT2" wait_for 3 at_least irqs_int2 1
+check_eq "and not to INT1" 0 "$(c irqs_int1)"
+sim_set 0 irq_test none
+
+# freefall/motion: motion above 1.008 g on Z, latched until FF_MT_SRC is read
+standby_write $A 0x19 0x2d 0x04 0x2e 0x04 0x15 0xe0 0x17 0x10 0x18 0x00
+sleep 0.2
+check_eq "1 g is below a 1.008 g motion threshold" 0 "$(rd $A 0x16)"
+sim_set 0 orientation 0 0 1500000
+check "1.5 g on Z raises FF_MT" wait_for 3 src_has 4
+sim_set 0 orientation +Z
+sleep 0.1
+check_eq "FF_MT_SRC latched EA and ZHE" $((0xa0)) "$(rd $A 0x16)"
+check_eq "reading FF_MT_SRC cleared it" 0 "$(rd $A 0x16)"
+check_eq "and SRC_FF_MT in INT_SOURCE" 0 "$(int_src)"
+sim_set 0 orientation 0 0 -1500000
+check "-1.5 g on Z raises FF_MT" wait_for 3 src_has 4
+check_eq "ZHP marks the negative direction" $((0xb0)) "$(rd $A 0x16)"
+sim_set 0 orientation 0 0 0
+standby_write $A 0x00 0x15 0xb8 0x17 0x03 0x18 100
+rd $A 0x16 >/dev/null
+wr $A 0x2a 0x19
+sleep 0.3
+check_eq "freefall needs 100 samples of debounce" 0 "$(rd $A 0x16)"
+check "freefall (all axes below 0.189 g) after the debounce" wait_for 5 src_has 4
+check_eq "freefall sets EA" $((0x80)) "$(rd $A 0x16)"
+sim_set 0 orientation +Z
+
+# transient: high-passed, so only the step passes
+standby_write $A 0x19 0x15 0x00 0x2d 0x20 0x2e 0x20 0x1d 0x18 0x1f 0x08 0x20 0x00
+sleep 0.2
+check_eq "static 1 g is no transient" 0 "$(rd $A 0x1e)"
+sim_set 0 orientation 0 0 2000000
+check "a 1 g step on Z is a transient" wait_for 3 src_has 32
+check_eq "TRANSIENT_SRC: EA and ZTRANSE" $((0x60)) "$(rd $A 0x1e)"
+sleep 0.5
+check_eq "after the step decays: nothing new" 0 "$(rd $A 0x1e)"
+standby_write $A 0x19 0x1d 0x19
+sleep 0.1
+rd $A 0x1e >/dev/null
+check "with HPF_BYP static gravity keeps re-latching" wait_for 3 src_has 32
+
+sim_set 0 irq_test level-low
+check "unloading while active with a requested line" sim_unload
+dmesg_clean "no kernel warnings"
+bench_end
