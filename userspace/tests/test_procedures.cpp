@@ -95,17 +95,19 @@ TEST_CASE("flat with another face up", "[procedures][flat]") {
 
 TEST_CASE("the default sample count follows the measured noise", "[procedures][flat]") {
     Bench quiet(14, 6);
-    quiet.device.physics.noise_g = 0.0005;
+    quiet.device.physics.noise_g = 0.001;
     Bench noisy(14, 6);
-    noisy.device.physics.noise_g = 0.002;
+    noisy.device.physics.noise_g = 0.004;
     auto a = run_flat(quiet.env(), quiet.options, quiet.persist);
     auto b = run_flat(noisy.env(), noisy.options, noisy.persist);
     REQUIRE(a.ok());
     REQUIRE(b.ok());
-    // N = (3 sigma / 0.2 mg)^2: 4x the noise is about 16x the samples.
-    CHECK(a->samples_per_face < 100);
-    CHECK(b->samples_per_face > 700);
-    CHECK(b->samples_per_face < 1100);
+    // N = (3 sigma / 0.2 mg)^2: 225 at 1 mg, 3600 at 4 mg.
+    CHECK(a->samples_per_face > 180);
+    CHECK(a->samples_per_face < 280);
+    CHECK(b->samples_per_face > 2900);
+    CHECK(b->samples_per_face < 4400);
+    CHECK(max_abs_mg(noisy.device.true_offset_g()) <= 1.25);
 }
 
 TEST_CASE("a failed register write restores the as-found calibbias", "[procedures][rollback]") {

@@ -14,7 +14,6 @@ namespace accelcal {
 
 namespace {
 
-constexpr double preferred_odr_hz = 100.0;
 // Refine when the residual exceeds half a register LSB.
 constexpr double refine_threshold_g = 0.5 / off_lsb_per_g;
 
@@ -95,6 +94,17 @@ class Session {
         return settings_.restore();
     }
 
+    // The notes so far, and how the samples were taken.
+    std::vector<std::string> final_notes() const {
+        std::vector<std::string> out = notes_;
+        if (env_.device.sampling_path() == SamplingPath::buffer) {
+            out.push_back("sampled through the IIO buffer");
+        } else {
+            out.push_back("sampled by raw reads: " + env_.device.sampling_note());
+        }
+        return out;
+    }
+
     CalibrationRecord new_record(const std::string& procedure) const {
         CalibrationRecord record;
         record.procedure = procedure;
@@ -141,9 +151,12 @@ class Session {
         if (!rates) {
             return rates.error();
         }
+        // The noise of a mean over a fixed time is the same at every ODR (the oversampling
+        // ratio makes up for it), but the fastest ODR needs no oversampling mode to get
+        // there, which a driver may not set right, and dithers the 10-bit part best.
         std::optional<double> odr = options_.odr;
-        if (!odr && std::find(rates->begin(), rates->end(), preferred_odr_hz) != rates->end()) {
-            odr = preferred_odr_hz;
+        if (!odr && !rates->empty()) {
+            odr = *std::max_element(rates->begin(), rates->end());
         }
         if (odr) {
             if (std::none_of(rates->begin(), rates->end(),
@@ -292,7 +305,7 @@ Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const Procedure
     }
     record.checks = check_limits(measured, options.limits);
     record.pass = all_pass(record.checks);
-    record.notes = session.notes();
+    record.notes = session.final_notes();
     if (!record.pass) {
         record.notes.push_back("limits failed: the as-found calibbias is restored");
         if (auto r = session.abandon(); !r) {
@@ -384,7 +397,7 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
     record.checks = check_limits(
         Measurements{part_offset, record.noise_g, residual, solution->sensitivity}, options.limits);
     record.pass = all_pass(record.checks);
-    record.notes = session.notes();
+    record.notes = session.final_notes();
     if (!record.pass) {
         record.notes.push_back("limits failed: the as-found calibbias is restored");
         if (auto r = session.abandon(); !r) {
@@ -450,7 +463,7 @@ Result<CalibrationRecord> run_verify(const ProcedureEnv& env, const ProcedureOpt
         Measurements{record.part_offset_g, record.noise_g, record.residual_g, std::nullopt},
         options.limits);
     record.pass = all_pass(record.checks);
-    record.notes = session.notes();
+    record.notes = session.final_notes();
     if (auto done = session.complete(); !done) {
         return done.error();
     }
@@ -584,7 +597,7 @@ Result<FixtureStep> run_six_fixture(const ProcedureEnv& env, const ProcedureOpti
     if (!remaining.empty()) {
         record.procedure = "six --face";
         record.noise_g = stats->stddev();
-        record.notes = session.notes();
+        record.notes = session.final_notes();
         record.notes.push_back(
             fmt::format("face {} recorded; remaining: {}", face.name(), face_list(remaining)));
         record.checks = check_limits(Measurements{{}, record.noise_g, std::nullopt, std::nullopt},

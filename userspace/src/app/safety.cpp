@@ -1,5 +1,8 @@
 #include "app/safety.hpp"
 
+#include <array>
+#include <thread>
+
 #include <fmt/format.h>
 
 namespace accelcal {
@@ -96,17 +99,31 @@ Result<void> CalibbiasGuard::rollback() {
     if (committed_ || !written_) {
         return success();
     }
-    std::optional<Error> first;
-    for (Axis axis : all_axes) {
-        if (auto r = device_->set_calibbias(axis, as_found_[index(axis)]); !r && !first) {
-            first = r.error();
+    // The fault that ended the procedure may last a while (a stuck bus, a brown-out):
+    // keep trying, axis by axis, rather than leave the board half-calibrated.
+    const auto deadline = std::chrono::steady_clock::now() + rollback_patience;
+    std::array<bool, 3> restored{false, false, false};
+    std::optional<Error> last;
+    while (true) {
+        for (Axis axis : all_axes) {
+            if (restored[index(axis)]) {
+                continue;
+            }
+            auto r = device_->set_calibbias(axis, as_found_[index(axis)]);
+            restored[index(axis)] = r.ok();
+            if (!r) {
+                last = r.error();
+            }
         }
+        if (restored[0] && restored[1] && restored[2]) {
+            written_ = false;
+            return success();
+        }
+        if (std::chrono::steady_clock::now() >= deadline) {
+            return make_error(last->kind, "restoring the as-found calibbias: " + last->message);
+        }
+        std::this_thread::sleep_for(rollback_retry_interval);
     }
-    if (first) {
-        return make_error(first->kind, "restoring the as-found calibbias: " + first->message);
-    }
-    written_ = false;
-    return success();
 }
 
 Error with_cleanup(Error primary, const Result<void>& cleanup, std::string_view cleanup_name) {

@@ -1,6 +1,7 @@
 // Guards that put a device back as it was found unless the procedure completes.
 #pragma once
 
+#include <chrono>
 #include <optional>
 #include <string>
 
@@ -33,6 +34,10 @@ class SettingsGuard {
 // The as-found calibbias, written back unless commit() is called.
 class CalibbiasGuard {
   public:
+    // A fault that ended the procedure may outlast it briefly; restoring keeps trying.
+    static constexpr std::chrono::milliseconds rollback_patience{10000};
+    static constexpr std::chrono::milliseconds rollback_retry_interval{100};
+
     static Result<CalibbiasGuard> capture(AccelDevice& device);
     CalibbiasGuard(CalibbiasGuard&& other) noexcept;
     CalibbiasGuard& operator=(CalibbiasGuard&&) = delete;
