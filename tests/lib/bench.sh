@@ -1,4 +1,5 @@
-# Guest-side test library: every scenario sources it first (busybox sh + awk only).
+# Guest-side test library: every scenario sources it first (busybox sh + awk only;
+# busybox sh has `local`, which keeps helpers from clobbering each other's variables).
 # It prints the TAP-style lines the host counts:
 #   ok - DESC          not ok - DESC # WHY          # comment
 # Every check returns 0 when it passed and 1 when it failed, so a scenario can stop
@@ -32,6 +33,7 @@ _bench_show_output() {
 }
 
 check() {
+	local _desc _out _rc
 	_desc=$1
 	shift
 	_out=/tmp/.bench_check.$$
@@ -48,6 +50,7 @@ check() {
 }
 
 check_fail() {
+	local _desc _out _rc
 	_desc=$1
 	shift
 	_out=/tmp/.bench_check.$$
@@ -71,6 +74,7 @@ check_eq() {
 
 # True when every argument is a decimal number (integer, fraction or exponent form).
 _bench_numeric() {
+	local _n
 	for _n in "$@"; do
 		printf '%s\n' "$_n" | grep -Eq '^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$' ||
 			return 1
@@ -104,6 +108,7 @@ check_range() {
 
 # ---------------------------------------------------------------- the chip model
 sim_load() {
+	local _out
 	_out=/tmp/.bench_sim.$$
 	if ! modprobe mma845x_sim "$@" >"$_out" 2>&1; then
 		_bench_show_output "$_out"
@@ -129,6 +134,7 @@ sim_path() {
 }
 
 sim_set() {
+	local _idx _file
 	_idx=$1
 	_file=$2
 	shift 2
@@ -169,6 +175,7 @@ sim_reg() {
 
 # ---------------------------------------------------------------- IIO
 iio_dev_by_name() {
+	local _dev
 	for _dev in /sys/bus/iio/devices/iio:device*; do
 		[ -e "$_dev/name" ] || continue
 		if [ "$(cat "$_dev/name")" = "$1" ]; then
@@ -181,6 +188,7 @@ iio_dev_by_name() {
 
 # Mean of N reads of an integer sysfs attribute; fails on an unreadable value.
 iio_mean() {
+	local _i _sum _v
 	_i=0
 	_sum=0
 	while [ "$_i" -lt "$2" ]; do
@@ -193,7 +201,28 @@ iio_mean() {
 }
 
 # ---------------------------------------------------------------- helpers
+# Debian's busybox awk is built without libm: no sqrt(), exp() or "^" with fractions.
+# root(x) is Newton's square root, which needs only the four operations.
+BENCH_AWK_ROOT='function root(x,   r, i) {
+	if (x <= 0) return 0
+	r = x < 1 ? 1 : x
+	for (i = 0; i < 200 && r * r - x > x * 1e-12; i++) r = (r + x / r) / 2
+	return r
+}'
+
+# calc FORMAT EXPR [name=value ...]: evaluates an awk expression (root() available).
+calc() {
+	local fmt=$1 expr=$2 vars= _kv
+	shift 2
+	for _kv in "$@"; do
+		vars="$vars -v $_kv"
+	done
+	# shellcheck disable=SC2086 # each name=value is one word by construction
+	awk $vars "$BENCH_AWK_ROOT"' BEGIN { printf "'"$fmt"'\n", '"$expr"' }'
+}
+
 wait_for() {
+	local _tries
 	_tries=$(awk -v s="$1" 'BEGIN { printf "%d", s * 10 }')
 	shift
 	while :; do
@@ -206,6 +235,7 @@ wait_for() {
 
 # The kernel log since this scenario sourced the library must carry no sign of trouble.
 dmesg_clean() {
+	local _out
 	_out=/tmp/.bench_dmesg.$$
 	dmesg | awk -v mark="$BENCH_DMESG_MARK" 'index($0, mark) { n = NR; lines = "" ; next }
 		n { lines = lines $0 "\n" } END { printf "%s", lines }' |

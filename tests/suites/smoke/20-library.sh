@@ -53,6 +53,11 @@ check_eq "wait_for fails when the condition never holds" 1 "$rc"
 check_range "wait_for 0.5 gives up after about half a second" 0.4 3 \
 	"$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')"
 
+check_eq "calc evaluates with variables" 7.50 "$(calc %.2f 'a * b' a=2.5 b=3)"
+check_eq "root(2) to 9 places" 1.414213562 "$(calc %.9f 'root(2)')"
+check_eq "root of a small number" 0.0300 "$(calc %.4f 'root(0.0009)')"
+check_eq "root(0) is 0" 0 "$(calc %d 'root(0)')"
+
 echo 1234 >/tmp/lib-mean
 check_eq "iio_mean of a constant" 1234.000 "$(iio_mean /tmp/lib-mean 5)"
 echo oops >/tmp/lib-mean

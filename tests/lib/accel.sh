@@ -1,0 +1,127 @@
+# Accelerometer helpers shared by the suites; source after bench.sh.
+# Part facts come from mma845x-facts.md; the noise figure from the chip model.
+
+# Output counts per g of PART (8451, 8452, 8453) at full scale G (2, 4 or 8).
+part_counts_per_g() {
+	local _c
+	case $1 in
+	8451) _c=4096 ;;
+	8452) _c=1024 ;;
+	8453) _c=256 ;;
+	*) return 1 ;;
+	esac
+	case $2 in
+	2) echo "$_c" ;;
+	4) echo $((_c / 2)) ;;
+	8) echo $((_c / 4)) ;;
+	*) return 1 ;;
+	esac
+}
+
+# Output counts one OFF_X/Y/Z register LSB (1/512 g) moves the output by, as a decimal.
+part_counts_per_off_lsb() {
+	local _c
+	_c=$(part_counts_per_g "$1" "$2") || return 1
+	awk -v c="$_c" 'BEGIN { printf "%g\n", c / 512 }'
+}
+
+# Standard deviation in counts of one output sample of the model, at full scale G and
+# oversampling ratio OSR: the model specifies its noise density at normal mode, 400 Hz
+# (OSR 4) over ODR/2, so one output averaged over OSR conversions has
+# sigma = density x sqrt(800 / OSR) (Documentation/chip-model.md). The density is read
+# from the model, so a scenario that changes it gets the matching tolerance.
+sim_sigma_counts() { # idx part range_g osr [lnoise]
+	local _c _d
+	_c=$(part_counts_per_g "$2" "$3") || return 1
+	_d=$(sim_get "$1" noise_ug_rthz | awk -v l="${5:-0}" '{ print l ? $2 : $1 }') || return 1
+	calc %.4f 'd * root(800 / osr) * 1e-6 * c' d="$_d" osr="$4" c="$_c"
+}
+
+# Reads N fresh samples of one IIO attribute and prints "mean stdev" (stdev over N-1).
+attr_stats() { # file n
+	local _i _vals _v
+	_i=0
+	_vals=
+	while [ "$_i" -lt "$2" ]; do
+		read -r _v <"$1" || return 1
+		case $_v in '' | *[!0-9-]*) return 1 ;; esac
+		_vals="$_vals $_v"
+		_i=$((_i + 1))
+	done
+	printf '%s\n' "$_vals" | awk "$BENCH_AWK_ROOT"' {
+		for (i = 1; i <= NF; i++) s += $i
+		m = s / NF
+		for (i = 1; i <= NF; i++) q += ($i - m) * ($i - m)
+		printf "%.3f %.3f\n", m, (NF > 1 ? root(q / (NF - 1)) : 0)
+	}'
+}
+
+# The uptime clock in seconds, as a decimal.
+now_s() {
+	cut -d' ' -f1 /proc/uptime
+}
+
+# ---------------------------------------------------------------- Debian's mma8452 on the model
+# Loads the model with one PART at 0x1c (plus extra model parameters) and Debian's
+# mma8452, waits for its IIO device and sets MAINLINE_DEV, MAINLINE_CLIENT.
+# Runtime PM is held on (power/control = on): mainline polls STATUS before it resumes
+# the device, so once its 2 s autosuspend has cut the supplies every read fails; the
+# scenarios that measure the part keep it powered, and 70-autosuspend looks at that.
+mainline_attach() { # part [model args...]
+	local _part _tries
+	_part=$1
+	shift
+	sim_load parts="$_part" addrs=0x1c "$@" || return 1
+	if ! modprobe mma8452; then
+		not_ok "modprobe mma8452" "modprobe failed"
+		return 1
+	fi
+	MAINLINE_CLIENT=$(sim_info 0 client)
+	# Mainline's reset poll reads CTRL_REG2 100-200 us after setting RST and gives up on
+	# the first error other than -EIO; the model stays deaf (-ENXIO) for 1 ms after a
+	# reset, so a probe succeeds only when that sleep overran. Bind again until it does
+	# and say how often it took (Documentation/testing.md, "mainline and the reset").
+	_tries=1
+	while ! wait_for 0.3 iio_dev_by_name "mma$_part"; do
+		if [ "$_tries" -ge "${MAINLINE_BIND_TRIES:-60}" ]; then
+			dmesg | tail -n 5 | sed 's/^/#   /'
+			not_ok "mma8452 probes the simulated MMA${_part}Q" "no IIO device named mma$_part after $_tries probes"
+			return 1
+		fi
+		echo "$MAINLINE_CLIENT" >/sys/bus/i2c/drivers/mma8452/bind 2>/dev/null
+		_tries=$((_tries + 1))
+	done
+	[ "$_tries" -eq 1 ] || log "mma$_part: mainline's probe succeeded at attempt $_tries (its reset poll gives up on -ENXIO)"
+	MAINLINE_DEV=$(iio_dev_by_name "mma$_part")
+	echo on >"/sys/bus/i2c/devices/$MAINLINE_CLIENT/power/control" || return 1
+	return 0
+}
+
+# Unbinds first: mainline's trigger holds its own module and its regulators hold the
+# model's, so neither module unloads while the driver is bound.
+mainline_detach() {
+	[ -e "/sys/bus/i2c/drivers/mma8452/$MAINLINE_CLIENT" ] &&
+		echo "$MAINLINE_CLIENT" >/sys/bus/i2c/drivers/mma8452/unbind
+	modprobe -r mma8452
+	sim_unload
+}
+
+# Writes an attribute of the mainline device; fails with the kernel's error.
+dev_write() { # attr value
+	printf '%s\n' "$2" >"$MAINLINE_DEV/$1"
+}
+
+dev_read() { # attr
+	cat "$MAINLINE_DEV/$1"
+}
+
+# Switches mainline's full scale to G by writing the matching in_accel_scale.
+mainline_set_range() { # part range_g
+	local _s
+	_s=$(awk -v c="$(part_counts_per_g "$1" "$2")" 'BEGIN { printf "%.6f\n", 9.80665 / c }')
+	# Mainline's table is truncated to the micro unit; pick its entry nearest ours.
+	_s=$(tr ' ' '\n' <"$MAINLINE_DEV/in_accel_scale_available" |
+		awk -v want="$_s" 'NF { d = $1 - want; if (d < 0) d = -d; if (best == "" || d < bd) { best = $1; bd = d } }
+			END { print best }')
+	dev_write in_accel_scale "$_s"
+}
