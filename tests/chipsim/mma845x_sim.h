@@ -240,6 +240,8 @@ struct sim_part {
 	struct regulator_consumer_supply rsupply[2];
 	char rname[2][32];
 	struct regulator_dev *rdev[2];
+	struct regulator *test_supply[2];	/* the supply_test consumer */
+	bool test_supply_on[2];
 	struct dentry *dbg_dir;
 	struct sim_dbg_file dbg_files[SIM_DBG_FILES];
 };

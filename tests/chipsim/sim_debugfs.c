@@ -7,6 +7,8 @@
 #include <linux/interrupt.h>
 #include <linux/irq.h>
 #include <linux/kernel.h>
+#include <linux/mutex.h>
+#include <linux/regulator/consumer.h>
 #include <linux/seq_file.h>
 #include <linux/string.h>
 #include <linux/uaccess.h>
@@ -386,6 +388,75 @@ static int sim_store_irq_test(struct sim_part *part, char *buf)
 	return -EINVAL;
 }
 
+static DEFINE_MUTEX(sim_supply_test_lock);
+static const char *const sim_supply_names[2] = { "vdd", "vddio" };
+
+static void sim_show_supply_test(struct sim_part *part, struct seq_file *s)
+{
+	seq_printf(s, "vdd=%d vddio=%d\n", READ_ONCE(part->supply_on[0]),
+		   READ_ONCE(part->supply_on[1]));
+}
+
+/*
+ * "vdd 0" / "vddio 1": the model acts as a consumer of its client's supply,
+ * found the way a driver's regulator_get(dev, "vdd") finds it, and switches
+ * it. The first use takes the supply and enables it once, so that the
+ * consumer's count matches the boot-on state.
+ */
+static int sim_store_supply_test(struct sim_part *part, char *buf)
+{
+	char *name = strsep(&buf, " ");
+	struct regulator *reg;
+	int id, ret = 0;
+	bool on;
+
+	id = match_string(sim_supply_names, 2, name);
+	if (id < 0 || !buf || kstrtobool(strim(buf), &on))
+		return -EINVAL;
+	if (!part->client)
+		return -ENODEV;
+	mutex_lock(&sim_supply_test_lock);
+	if (!part->test_supply[id]) {
+		reg = regulator_get(&part->client->dev, sim_supply_names[id]);
+		if (IS_ERR(reg)) {
+			ret = PTR_ERR(reg);
+			goto out;
+		}
+		ret = regulator_enable(reg);
+		if (ret) {
+			regulator_put(reg);
+			goto out;
+		}
+		part->test_supply[id] = reg;
+		part->test_supply_on[id] = true;
+	}
+	if (on != part->test_supply_on[id]) {
+		ret = on ? regulator_enable(part->test_supply[id]) :
+			   regulator_disable(part->test_supply[id]);
+		if (!ret)
+			part->test_supply_on[id] = on;
+	}
+out:
+	mutex_unlock(&sim_supply_test_lock);
+	return ret;
+}
+
+static void sim_supply_test_release(struct sim_part *part)
+{
+	unsigned int id;
+
+	mutex_lock(&sim_supply_test_lock);
+	for (id = 0; id < 2; id++) {
+		if (!part->test_supply[id])
+			continue;
+		if (part->test_supply_on[id])
+			regulator_disable(part->test_supply[id]);
+		regulator_put(part->test_supply[id]);
+		part->test_supply[id] = NULL;
+	}
+	mutex_unlock(&sim_supply_test_lock);
+}
+
 static const struct sim_dbg_attr sim_dbg_attrs[] = {
 	{ "info", 0444, sim_show_info, NULL },
 	{ "orientation", 0644, sim_show_orientation, sim_store_orientation },
@@ -405,6 +476,7 @@ static const struct sim_dbg_attr sim_dbg_attrs[] = {
 	{ "stuck_ms", 0644, sim_show_stuck, sim_store_stuck },
 	{ "counters", 0444, sim_show_counters, NULL },
 	{ "irq_test", 0644, sim_show_irq_test, sim_store_irq_test },
+	{ "supply_test", 0644, sim_show_supply_test, sim_store_supply_test },
 };
 
 static_assert(ARRAY_SIZE(sim_dbg_attrs) <= SIM_DBG_FILES);
@@ -477,6 +549,10 @@ void sim_debugfs_init(struct sim_bus *bus)
 
 void sim_debugfs_exit(struct sim_bus *bus)
 {
+	unsigned int p;
+
 	debugfs_remove_recursive(bus->dbg_root);
 	bus->dbg_root = NULL;
+	for (p = 0; p < bus->num_parts; p++)
+		sim_supply_test_release(&bus->parts[p]);
 }

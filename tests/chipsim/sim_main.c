@@ -276,7 +276,12 @@ static int sim_register_supplies(struct sim_bus *bus, struct sim_part *part)
 		desc->id = id;
 		desc->ops = &sim_supply_ops;
 		desc->type = REGULATOR_VOLTAGE;
-		desc->owner = THIS_MODULE;
+		/*
+		 * No owner: a consumer would pin the module, and rmmod must
+		 * work while a driver holds the supplies (teardown unbinds the
+		 * clients before it unregisters the regulators).
+		 */
+		desc->owner = NULL;
 		desc->n_voltages = 1;
 		desc->fixed_uV = microvolts[id];
 
