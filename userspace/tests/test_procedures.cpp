@@ -204,6 +204,7 @@ TEST_CASE("flat refuses the wrong face", "[procedures][flat]") {
     auto record = run_flat(bench.env(), bench.options, bench.persist);
     REQUIRE_FALSE(record.ok());
     CHECK(record.error().message.find("wrong face: +X is up, expected +Z") != std::string::npos);
+    CHECK(record.error().message.find("no register was written") != std::string::npos);
     CHECK(bench.device.calibbias_history.empty());
 }
 

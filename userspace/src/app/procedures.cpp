@@ -75,8 +75,13 @@ class Session {
 
     // Restores everything the procedure changed and returns `error` with how that went.
     Error fail(Error error) {
-        Error out = with_cleanup(std::move(error), calibbias_.rollback(),
-                                 "restoring the as-found calibbias");
+        Error out = std::move(error);
+        if (calibbias_.written()) {
+            out = with_cleanup(std::move(out), calibbias_.rollback(),
+                               "restoring the as-found calibbias");
+        } else {
+            out.message += "; no register was written";
+        }
         return with_cleanup(std::move(out), settings_.restore(), "restoring the device settings");
     }
 

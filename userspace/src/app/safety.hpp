@@ -45,6 +45,7 @@ class CalibbiasGuard {
     ~CalibbiasGuard();
 
     const Triple& as_found() const { return as_found_; }
+    bool written() const { return written_; }
     Result<void> write(const Triple& lsb);
     void commit() { committed_ = true; }
     Result<void> rollback();
