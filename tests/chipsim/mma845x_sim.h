@@ -183,7 +183,7 @@ struct sim_part {
 	const struct sim_part_info *info;
 	u16 addr;
 	unsigned int int_pins;		/* bit 0: INT1 wired, bit 1: INT2 wired */
-	spinlock_t lock;		/* guards everything below */
+	raw_spinlock_t lock;		/* guards everything below; irq_chip callbacks take it */
 
 	u8 regs[SIM_NUM_REGS];
 	u8 ptr;				/* register address pointer */
@@ -222,7 +222,6 @@ struct sim_part {
 	u64 reg_writes[SIM_NUM_REGS];
 
 	struct hrtimer timer;
-	bool timer_running;
 	bool dying;
 
 	struct sim_pin pins[SIM_PINS];
@@ -232,6 +231,7 @@ struct sim_part {
 	struct i2c_client *client;
 	char client_name[32];
 	struct software_node swnode;
+	char swnode_name[24];
 	struct property_entry props[4];
 	const char *irq_names[SIM_PINS];
 	bool swnode_registered;

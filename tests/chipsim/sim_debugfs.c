@@ -61,9 +61,9 @@ static void sim_show_orientation(struct sim_part *part, struct seq_file *s)
 	unsigned long flags;
 	s32 v[SIM_AXES];
 
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	memcpy(v, part->grav_ug, sizeof(v));
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	sim_show_triple(s, v);
 }
 
@@ -78,10 +78,10 @@ static int sim_store_s32s(struct sim_part *part, char *buf, s32 *dst,
 	ret = sim_parse_ints(buf, vals, n, lo, hi);
 	if (ret)
 		return ret;
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	for (i = 0; i < n; i++)
 		dst[i] = vals[i];
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	return 0;
 }
 
@@ -95,10 +95,10 @@ static int sim_store_orientation(struct sim_part *part, char *buf)
 	if (face < 0)
 		return sim_store_s32s(part, buf, part->grav_ug, SIM_AXES,
 				      -SIM_MAX_ACCEL_UG, SIM_MAX_ACCEL_UG);
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	memset(part->grav_ug, 0, sizeof(part->grav_ug));
 	part->grav_ug[face / 2] = face & 1 ? -1000000 : 1000000;
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	return 0;
 }
 
@@ -152,10 +152,10 @@ static int sim_store_noise(struct sim_part *part, char *buf)
 	ret = sim_parse_ints(buf, v, 2, 0, 10000);
 	if (ret)
 		return ret;
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	part->noise_ug_rthz[0] = v[0];
 	part->noise_ug_rthz[1] = v[1];
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	return 0;
 }
 
@@ -171,9 +171,9 @@ static int sim_store_seed(struct sim_part *part, char *buf)
 
 	if (kstrtoull(buf, 0, &v))
 		return -EINVAL;
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	sim_set_seed(part, v);
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	return 0;
 }
 
@@ -193,10 +193,10 @@ static int sim_store_vibration(struct sim_part *part, char *buf)
 		return ret;
 	if (v[1] > 400000)	/* above the Nyquist rate of the fastest ODR */
 		return -EINVAL;
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	part->vib_amp_ug = v[0];
 	part->vib_freq_mhz = v[1];
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	return 0;
 }
 
@@ -206,10 +206,10 @@ static void sim_show_truth_offset(struct sim_part *part, struct seq_file *s)
 	s64 ng[SIM_AXES];
 	unsigned int axis;
 
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	for (axis = 0; axis < SIM_AXES; axis++)
 		ng[axis] = sim_truth_offset_ng(part, axis);
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	/* rounded to the nearest micro-g */
 	for (axis = 0; axis < SIM_AXES; axis++)
 		ng[axis] = ng[axis] >= 0 ? div_s64(ng[axis] + 500, 1000) :
@@ -223,10 +223,10 @@ static void sim_show_regs(struct sim_part *part, struct seq_file *s)
 	unsigned long flags;
 	unsigned int r;
 
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	for (r = 0; r < SIM_NUM_REGS; r++)
 		v[r] = sim_peek_reg(part, r);
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	for (r = 0; r < SIM_NUM_REGS; r++)
 		seq_printf(s, "0x%02x: 0x%02x\n", r, v[r]);
 }
@@ -242,11 +242,11 @@ static int sim_store_power_loss(struct sim_part *part, char *buf)
 
 	if (sim_parse_one(buf))
 		return -EINVAL;
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	sim_power_on_reset(part);
 	part->counters[SIM_CNT_POWER_CYCLES]++;
 	sim_update_lines(part);
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	return 0;
 }
 
@@ -256,10 +256,10 @@ static int sim_store_reset_counters(struct sim_part *part, char *buf)
 
 	if (sim_parse_one(buf))
 		return -EINVAL;
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	memset(part->counters, 0, sizeof(part->counters));
 	memset(part->reg_writes, 0, sizeof(part->reg_writes));
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	return 0;
 }
 
@@ -278,9 +278,9 @@ static int sim_store_u32(struct sim_part *part, char *buf, u32 *dst, s64 lo,
 	ret = sim_parse_ints(buf, &v, 1, lo, hi);
 	if (ret)
 		return ret;
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	*dst = v;
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	return 0;
 }
 
@@ -319,9 +319,9 @@ static void sim_show_stuck(struct sim_part *part, struct seq_file *s)
 	unsigned long flags;
 	s64 left;
 
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	left = ktime_ms_delta(part->stuck_until, ktime_get());
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	seq_printf(s, "%lld\n", max_t(s64, left, 0));
 }
 
@@ -334,9 +334,9 @@ static int sim_store_stuck(struct sim_part *part, char *buf)
 	ret = sim_parse_ints(buf, &v, 1, 0, 60000);
 	if (ret)
 		return ret;
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	part->stuck_until = ktime_add_ms(ktime_get(), v);
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	return 0;
 }
 
@@ -346,10 +346,10 @@ static void sim_show_counters(struct sim_part *part, struct seq_file *s)
 	unsigned long flags;
 	unsigned int i;
 
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	memcpy(c, part->counters, sizeof(c));
 	memcpy(w, part->reg_writes, sizeof(w));
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	for (i = 0; i < SIM_CNT_NUM; i++)
 		seq_printf(s, "%s %llu\n", sim_counter_names[i], c[i]);
 	for (i = 0; i < SIM_NUM_REGS; i++)

@@ -124,7 +124,7 @@ static void sim_irq_work_fn(struct irq_work *work)
 			unsigned long flags;
 			bool fire;
 
-			spin_lock_irqsave(&part->lock, flags);
+			raw_spin_lock_irqsave(&part->lock, flags);
 			fire = sim_pin_wants_fire(pin);
 			if (fire) {
 				if (pin->edge_pending)
@@ -134,7 +134,7 @@ static void sim_irq_work_fn(struct irq_work *work)
 			}
 			if (fire)
 				part->counters[SIM_CNT_IRQS_INT1 + i]++;
-			spin_unlock_irqrestore(&part->lock, flags);
+			raw_spin_unlock_irqrestore(&part->lock, flags);
 			if (fire)
 				generic_handle_irq_safe(pin->virq);
 		}
@@ -146,9 +146,9 @@ static void sim_irq_mask(struct irq_data *d)
 	struct sim_pin *pin = irq_data_get_irq_chip_data(d);
 	unsigned long flags;
 
-	spin_lock_irqsave(&pin->part->lock, flags);
+	raw_spin_lock_irqsave(&pin->part->lock, flags);
 	pin->masked = true;
-	spin_unlock_irqrestore(&pin->part->lock, flags);
+	raw_spin_unlock_irqrestore(&pin->part->lock, flags);
 }
 
 static void sim_irq_unmask(struct irq_data *d)
@@ -157,10 +157,10 @@ static void sim_irq_unmask(struct irq_data *d)
 	unsigned long flags;
 	bool kick;
 
-	spin_lock_irqsave(&pin->part->lock, flags);
+	raw_spin_lock_irqsave(&pin->part->lock, flags);
 	pin->masked = false;
 	kick = sim_pin_wants_fire(pin);
-	spin_unlock_irqrestore(&pin->part->lock, flags);
+	raw_spin_unlock_irqrestore(&pin->part->lock, flags);
 	if (kick)
 		irq_work_queue(&pin->part->bus->irq_work);
 }
@@ -186,14 +186,14 @@ static int sim_irq_set_type(struct irq_data *d, unsigned int type)
 	else
 		irq_set_handler_locked(d, handle_edge_irq);
 
-	spin_lock_irqsave(&pin->part->lock, flags);
+	raw_spin_lock_irqsave(&pin->part->lock, flags);
 	pin->trigger = type;
 	pin->edge_pending = false;
 	pin->storm_hold = false;
 	pin->storm_fires = 0;
 	pin->idle_active = false;
 	sim_update_lines(pin->part);
-	spin_unlock_irqrestore(&pin->part->lock, flags);
+	raw_spin_unlock_irqrestore(&pin->part->lock, flags);
 	return IRQ_SET_MASK_OK;
 }
 
@@ -298,9 +298,9 @@ static irqreturn_t sim_irq_test_thread(int irq, void *data)
 	struct sim_pin *pin = data;
 	unsigned long flags;
 
-	spin_lock_irqsave(&pin->part->lock, flags);
+	raw_spin_lock_irqsave(&pin->part->lock, flags);
 	pin->part->counters[SIM_CNT_IRQ_TEST_HANDLED]++;
-	spin_unlock_irqrestore(&pin->part->lock, flags);
+	raw_spin_unlock_irqrestore(&pin->part->lock, flags);
 	return IRQ_HANDLED;
 }
 

@@ -104,7 +104,7 @@ static int sim_fault_gate(struct sim_part *part)
 	s64 wait_us = 0;
 	int err = 0;
 
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	part->counters[SIM_CNT_TRANSFERS]++;
 	if (ktime_before(now, part->stuck_until)) {
 		wait_us = ktime_us_delta(part->stuck_until, now);
@@ -118,7 +118,7 @@ static int sim_fault_gate(struct sim_part *part)
 	}
 	if (err)
 		part->counters[SIM_CNT_FAULTS_INJECTED]++;
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	if (wait_us > 0)
 		fsleep(wait_us);
 	return err;
@@ -133,7 +133,7 @@ static int sim_do_msg(struct sim_part *part, struct i2c_msg *msg)
 	if (msg->flags & (I2C_M_TEN | I2C_M_RECV_LEN))
 		return -EOPNOTSUPP;
 
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	if (!sim_powered(part) || ktime_before(ktime_get(), part->deaf_until)) {
 		ret = -sim_nak_errno;
 		goto out;
@@ -159,7 +159,7 @@ static int sim_do_msg(struct sim_part *part, struct i2c_msg *msg)
 	}
 	sim_update_lines(part);
 out:
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	return ret;
 }
 
@@ -173,14 +173,14 @@ static int sim_xfer(struct i2c_adapter *adap, struct i2c_msg *msgs, int num)
 		return -EINVAL;
 	part = sim_find_part(bus, msgs[0].addr);
 	if (!part)
-		return -ENXIO;
+		return -sim_nak_errno;
 	ret = sim_fault_gate(part);
 	if (ret)
 		return ret;
 	for (i = 0; i < num; i++) {
 		part = sim_find_part(bus, msgs[i].addr);
 		if (!part)
-			return -ENXIO;
+			return -sim_nak_errno;
 		ret = sim_do_msg(part, &msgs[i]);
 		if (ret)
 			return ret;
@@ -217,11 +217,11 @@ static int sim_supply_enable(struct regulator_dev *rdev)
 	unsigned long flags;
 	bool was;
 
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	was = sim_powered(part);
 	part->supply_on[rdev_get_id(rdev)] = true;
 	sim_supply_changed(part, was);
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	return 0;
 }
 
@@ -238,11 +238,11 @@ static int sim_supply_disable(struct regulator_dev *rdev)
 	 */
 	if (!rdev->use_count)
 		return 0;
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	was = sim_powered(part);
 	part->supply_on[rdev_get_id(rdev)] = false;
 	sim_supply_changed(part, was);
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	return 0;
 }
 
@@ -335,7 +335,9 @@ static int sim_add_client(struct sim_bus *bus, struct sim_part *part)
 								   SIM_MATRIX_LEN);
 	if (label)
 		part->props[n++] = PROPERTY_ENTRY_STRING("label", label);
-	part->swnode.name = part->rname[0];
+	snprintf(part->swnode_name, sizeof(part->swnode_name), "mma845x-sim.%u",
+		 part->index);
+	part->swnode.name = part->swnode_name;
 	part->swnode.properties = part->props;
 	ret = software_node_register(&part->swnode);
 	if (ret)

@@ -220,7 +220,7 @@ void sim_part_init_state(struct sim_part *part, u64 seed)
 {
 	int i;
 
-	spin_lock_init(&part->lock);
+	raw_spin_lock_init(&part->lock);
 	part->grav_ug[2] = 1000000;
 	part->noise_ug_rthz[0] = 126;
 	part->noise_ug_rthz[1] = 99;
@@ -624,7 +624,6 @@ static void sim_activate(struct sim_part *part)
 	part->hpf_primed = false;
 	hrtimer_start(&part->timer, ns_to_ktime(sim_period_ns(part)),
 		      HRTIMER_MODE_REL);
-	part->timer_running = true;
 }
 
 static void sim_software_reset(struct sim_part *part)
@@ -696,12 +695,11 @@ static enum hrtimer_restart sim_timer_fn(struct hrtimer *timer)
 	unsigned long flags;
 	u64 n;
 
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	if (hrtimer_is_queued(timer)) {
 		/* re-armed by a standby/active cycle while we waited */
 		ret = HRTIMER_NORESTART;
 	} else if (part->dying || !sim_active(part) || !sim_powered(part)) {
-		part->timer_running = false;
 		ret = HRTIMER_NORESTART;
 	} else {
 		n = hrtimer_forward_now(timer, ns_to_ktime(sim_period_ns(part)));
@@ -711,7 +709,7 @@ static enum hrtimer_restart sim_timer_fn(struct hrtimer *timer)
 			sim_make_sample(part);
 		sim_update_lines(part);
 	}
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	return ret;
 }
 
@@ -725,8 +723,8 @@ void sim_timer_stop_sync(struct sim_part *part)
 {
 	unsigned long flags;
 
-	spin_lock_irqsave(&part->lock, flags);
+	raw_spin_lock_irqsave(&part->lock, flags);
 	part->dying = true;
-	spin_unlock_irqrestore(&part->lock, flags);
+	raw_spin_unlock_irqrestore(&part->lock, flags);
 	hrtimer_cancel(&part->timer);
 }
