@@ -38,6 +38,7 @@
 #include "mma845x_compat.h"
 
 #define MMA845X_STATUS			0x00
+#define MMA845X_STATUS_ZYXOW		BIT(7)
 #define MMA845X_STATUS_ZYXDR		BIT(3)
 #define MMA845X_F_STATUS_OVF		BIT(7)
 #define MMA845X_F_STATUS_CNT		GENMASK(5, 0)
@@ -238,7 +239,8 @@ struct mma845x_data {
 	bool drdy_on;
 	bool fifo_on;
 	unsigned int watermark;
-	unsigned int fifo_overflows;
+	/* Times the part reported samples overwritten before they were read. */
+	unsigned int overruns;
 	unsigned long events_on;
 	s64 irq_ts;
 	s64 fifo_last_ts;
@@ -1312,6 +1314,12 @@ static void mma845x_push_ff_mt(struct iio_dev *indio_dev, unsigned int src, s64 
 
 /* Buffer */
 
+static void mma845x_count_overrun(struct mma845x_data *data, const char *what)
+{
+	data->overruns++;
+	dev_warn_ratelimited(data->dev, "%s: samples lost (%u overruns)\n", what, data->overruns);
+}
+
 /*
  * Drains the FIFO in one burst and spreads the batch's timestamps back from
  * the read at the measured sample period. Caller holds data->lock.
@@ -1327,11 +1335,8 @@ static int mma845x_fifo_drain(struct iio_dev *indio_dev, unsigned int max)
 	if (ret)
 		return ret;
 	now = iio_get_time_ns(indio_dev);
-	if (fstatus & MMA845X_F_STATUS_OVF) {
-		data->fifo_overflows++;
-		dev_warn_ratelimited(data->dev, "FIFO overflow: samples lost (%u overflows)\n",
-				     data->fifo_overflows);
-	}
+	if (fstatus & MMA845X_F_STATUS_OVF)
+		mma845x_count_overrun(data, "FIFO overflow");
 	count = min(fstatus & MMA845X_F_STATUS_CNT, max);
 	if (!count)
 		return 0;
@@ -1413,6 +1418,7 @@ static int mma845x_buffer_postenable(struct iio_dev *indio_dev)
 	updates[1] = (struct mma845x_reg_update){ MMA845X_CTRL_REG4, MMA845X_INT_FIFO,
 		MMA845X_INT_FIFO };
 	data->fifo_last_ts = 0;
+	data->fifo_on = true;
 	ret = mma845x_update_config(data, updates, ARRAY_SIZE(updates));
 	data->fifo_on = !ret;
 	mutex_unlock(&data->lock);
@@ -1431,6 +1437,10 @@ static int mma845x_buffer_predisable(struct iio_dev *indio_dev)
 	if (!data->fifo_on)
 		return 0;
 	mutex_lock(&data->lock);
+	/* What sits below the watermark would otherwise be lost with the FIFO. */
+	ret = mma845x_fifo_drain(indio_dev, MMA845X_FIFO_DEPTH);
+	if (ret < 0)
+		dev_warn_ratelimited(data->dev, "FIFO read at disable failed: %d\n", ret);
 	/* Stop draining first: after a bus error the cache, and a resync, still end it. */
 	data->fifo_on = false;
 	ret = mma845x_update_config(data, updates, ARRAY_SIZE(updates));
@@ -1459,15 +1469,26 @@ static irqreturn_t mma845x_trigger_handler(int irq, void *p)
 	struct iio_poll_func *pf = p;
 	struct iio_dev *indio_dev = pf->indio_dev;
 	struct mma845x_data *data = iio_priv(indio_dev);
-	s64 ts = iio_trigger_using_own(indio_dev) ? data->irq_ts : pf->timestamp;
+	/*
+	 * The nested poll from our own interrupt skips the poll function's top
+	 * half, and the core marks the trigger as our own only after enabling it.
+	 */
+	bool own = indio_dev->trig == data->drdy_trig;
+	s64 ts = own ? data->irq_ts : pf->timestamp;
+	u8 buf[1 + MMA845X_SAMPLE_BYTES];
 	int ret;
 
-	ret = regmap_bulk_read(data->regmap, MMA845X_OUT_X_MSB, data->scan.axes,
-			       MMA845X_SAMPLE_BYTES);
-	if (ret)
+	/* STATUS comes in the same burst and tells whether a sample was overwritten. */
+	ret = regmap_bulk_read(data->regmap, MMA845X_STATUS, buf, sizeof(buf));
+	if (ret) {
 		dev_warn_ratelimited(data->dev, "sample read failed: %d\n", ret);
-	else
-		iio_push_to_buffers_with_timestamp(indio_dev, &data->scan, ts);
+	} else {
+		if (own && (buf[0] & MMA845X_STATUS_ZYXOW))
+			mma845x_count_overrun(data, "data-ready overrun");
+		memcpy(data->scan.axes, &buf[1], MMA845X_SAMPLE_BYTES);
+		iio_push_to_buffers_with_timestamp(indio_dev, &data->scan,
+						   ts ?: iio_get_time_ns(indio_dev));
+	}
 
 	iio_trigger_notify_done(indio_dev->trig);
 	return IRQ_HANDLED;
@@ -1500,26 +1521,30 @@ static ssize_t hwfifo_watermark_max_show(struct device *dev, struct device_attri
 	return sysfs_emit(buf, "%d\n", MMA845X_FIFO_DEPTH);
 }
 
-static ssize_t hwfifo_overflows_show(struct device *dev, struct device_attribute *attr,
-				     char *buf)
+static ssize_t overruns_show(struct device *dev, struct device_attribute *attr, char *buf)
 {
 	struct mma845x_data *data = iio_priv(dev_to_iio_dev(dev));
 
-	return sysfs_emit(buf, "%u\n", data->fifo_overflows);
+	return sysfs_emit(buf, "%u\n", data->overruns);
 }
 
 static IIO_DEVICE_ATTR_RO(hwfifo_enabled, 0);
 static IIO_DEVICE_ATTR_RO(hwfifo_watermark, 0);
 static IIO_DEVICE_ATTR_RO(hwfifo_watermark_min, 0);
 static IIO_DEVICE_ATTR_RO(hwfifo_watermark_max, 0);
-static IIO_DEVICE_ATTR_RO(hwfifo_overflows, 0);
+static IIO_DEVICE_ATTR_RO(overruns, 0);
 
 static const MMA845X_BUFFER_ATTR_TYPE *mma845x_fifo_attrs[] = {
 	MMA845X_BUFFER_ATTR(hwfifo_enabled),
 	MMA845X_BUFFER_ATTR(hwfifo_watermark),
 	MMA845X_BUFFER_ATTR(hwfifo_watermark_min),
 	MMA845X_BUFFER_ATTR(hwfifo_watermark_max),
-	MMA845X_BUFFER_ATTR(hwfifo_overflows),
+	MMA845X_BUFFER_ATTR(overruns),
+	NULL
+};
+
+static const MMA845X_BUFFER_ATTR_TYPE *mma845x_buffer_attrs[] = {
+	MMA845X_BUFFER_ATTR(overruns),
 	NULL
 };
 
@@ -1529,9 +1554,22 @@ static int mma845x_drdy_set_state(struct iio_trigger *trig, bool state)
 {
 	struct iio_dev *indio_dev = iio_trigger_get_drvdata(trig);
 	struct mma845x_data *data = iio_priv(indio_dev);
+	u8 stale[MMA845X_SAMPLE_BYTES];
 	int ret;
 
 	mutex_lock(&data->lock);
+	if (state) {
+		/*
+		 * A sample left from before would assert the line at once and
+		 * enter the buffer with a time it was not taken at: drop it.
+		 */
+		ret = regmap_bulk_read(data->regmap, MMA845X_OUT_X_MSB, stale, sizeof(stale));
+		if (ret) {
+			mutex_unlock(&data->lock);
+			return ret;
+		}
+		data->drdy_on = true;
+	}
 	ret = mma845x_update_one(data, MMA845X_CTRL_REG4, MMA845X_INT_DRDY,
 				 state ? MMA845X_INT_DRDY : 0);
 	data->drdy_on = state && !ret;
@@ -1558,6 +1596,7 @@ static irqreturn_t mma845x_irq_thread(int irq, void *private)
 	struct iio_dev *indio_dev = private;
 	struct mma845x_data *data = iio_priv(indio_dev);
 	unsigned int enabled, src, evsrc;
+	u8 stale[MMA845X_SAMPLE_BYTES];
 	bool handled = false;
 	int ret;
 
@@ -1576,18 +1615,27 @@ static irqreturn_t mma845x_irq_thread(int irq, void *private)
 		src &= enabled;
 	}
 
+	/*
+	 * The line is level driven: a source left asserted would fire again at
+	 * once, so even one nobody waits for any more gets its flag cleared.
+	 */
 	if (src & MMA845X_INT_FIFO) {
 		mutex_lock(&data->lock);
-		if (data->fifo_on) {
+		if (data->fifo_on)
 			ret = mma845x_fifo_drain(indio_dev, MMA845X_FIFO_DEPTH);
-			if (ret < 0)
-				dev_warn_ratelimited(data->dev, "FIFO read failed: %d\n", ret);
-		}
+		else
+			ret = regmap_read(data->regmap, MMA845X_STATUS, &evsrc);
+		if (ret < 0)
+			dev_warn_ratelimited(data->dev, "FIFO read failed: %d\n", ret);
 		mutex_unlock(&data->lock);
 		handled = true;
 	}
-	if ((src & MMA845X_INT_DRDY) && data->drdy_on) {
-		mma845x_trigger_poll_nested(data->drdy_trig);
+	if (src & MMA845X_INT_DRDY) {
+		if (data->drdy_on)
+			mma845x_trigger_poll_nested(data->drdy_trig);
+		else
+			regmap_bulk_read(data->regmap, MMA845X_OUT_X_MSB, stale,
+					 MMA845X_SAMPLE_BYTES);
 		handled = true;
 	}
 	if (src & MMA845X_INT_TRANS) {
@@ -2031,7 +2079,7 @@ int mma845x_core_probe(struct device *dev, struct regmap *regmap,
 	ret = devm_iio_triggered_buffer_setup_ext(dev, indio_dev, iio_pollfunc_store_time,
 						  mma845x_trigger_handler,
 						  IIO_BUFFER_DIRECTION_IN, &mma845x_buffer_ops,
-						  fifo ? mma845x_fifo_attrs : NULL);
+						  fifo ? mma845x_fifo_attrs : mma845x_buffer_attrs);
 	if (ret)
 		return ret;
 	/* Buffer enabled without a trigger: the FIFO watermark interrupt feeds it. */
