@@ -1,0 +1,119 @@
+# Helpers for the driver suite (sourced after bench.sh).
+# DEV is the IIO device directory of the driver bound to simulated part 0.
+
+DRV_MODULE=mma845x_i2c
+
+# drv_up PART_NAME SIM_ARGS...: loads the model with SIM_ARGS, then the driver, and
+# sets DEV to the IIO device named PART_NAME.
+drv_up() {
+	_name=$1
+	shift
+	sim_load "$@" || return 1
+	if ! modprobe "$DRV_MODULE"; then
+		not_ok "load $DRV_MODULE" "modprobe failed"
+		return 1
+	fi
+	if ! wait_for 5 iio_dev_by_name "$_name"; then
+		not_ok "$_name: an IIO device appears" "none named $_name"
+		return 1
+	fi
+	DEV=$(iio_dev_by_name "$_name")
+	return 0
+}
+
+drv_down() {
+	modprobe -r "$DRV_MODULE"
+	modprobe -r mma845x_core
+	sim_unload
+}
+
+# attr NAME: one attribute of DEV.
+attr() {
+	cat "$DEV/$1"
+}
+
+# put NAME VALUE: writes an attribute; the exit status is the write's.
+put() {
+	printf '%s\n' "$2" >"$DEV/$1"
+}
+
+# violations IDX: the model's write-while-active counter.
+violations() {
+	sim_counter "${1:-0}" active_write_violations
+}
+
+# Axis letter to OFF_x register.
+off_reg() {
+	case $1 in x) echo 0x2f ;; y) echo 0x30 ;; z) echo 0x31 ;; esac
+}
+
+# Signed value of an 8-bit register from the model's dump.
+sim_reg_s8() {
+	_v=$(sim_reg "$1" "$2") || return 1
+	[ "$_v" -ge 128 ] && _v=$((_v - 256))
+	echo "$_v"
+}
+
+# enable_scan: all three axes and the timestamp in the scan.
+enable_scan() {
+	for _e in in_accel_x_en in_accel_y_en in_accel_z_en in_timestamp_en; do
+		echo 1 >"$DEV/scan_elements/$_e" || return 1
+	done
+}
+
+# capture SECONDS FILE: runs the buffer for SECONDS, then saves every scan it holds
+# to FILE in one read (the buffer must be long enough for the whole run).
+# CAP_GENERATED: samples the model made meanwhile, CAP_OVERWRITTEN: the model's FIFO losses.
+capture() {
+	rm -f "$2"
+	_g0=$(sim_counter 0 samples_generated)
+	_o0=$(sim_counter 0 samples_overwritten)
+	echo 1 >"$DEV/buffer/enable" || return 1
+	sleep "$1"
+	echo 0 >"$DEV/buffer/enable" || return 1
+	CAP_GENERATED=$(($(sim_counter 0 samples_generated) - _g0))
+	CAP_OVERWRITTEN=$(($(sim_counter 0 samples_overwritten) - _o0))
+	_avail=$(cat "$DEV/buffer/data_available") || return 1
+	[ "$_avail" -gt 0 ] || return 1
+	dd if="/dev/$(basename "$DEV")" of="$2" bs=$((_avail * 16)) count=1 2>/dev/null
+}
+
+# scan_stats FILE SHIFT: 16-byte scans (three big-endian s16, padding, s64 ns) ->
+# "count xmin xmax ymin ymax zmin zmax dt_mean_us dt_min_us dt_max_us".
+# busybox awk has no ^ operator: the shift goes in as a divisor.
+scan_stats() {
+	od -An -v -t u1 -w16 "$1" | awk -v div=$((1 << $2)) '
+		function s16(h, l,   v) { v = h * 256 + l; if (v >= 32768) v -= 65536; return int(v / div) }
+		function u64(i,   v, k) { v = 0; for (k = 7; k >= 0; k--) v = v * 256 + $(i + k); return v }
+		NF == 16 {
+			x = s16($1, $2); y = s16($3, $4); z = s16($5, $6); t = u64(9)
+			if (n == 0) { xmin = xmax = x; ymin = ymax = y; zmin = zmax = z; t0 = t }
+			if (x < xmin) xmin = x; if (x > xmax) xmax = x
+			if (y < ymin) ymin = y; if (y > ymax) ymax = y
+			if (z < zmin) zmin = z; if (z > zmax) zmax = z
+			if (n > 0) { d = (t - tp) / 1000; if (n == 1 || d < dmin) dmin = d; if (n == 1 || d > dmax) dmax = d }
+			tp = t; n++
+		}
+		END { printf "%d %d %d %d %d %d %d %.1f %.1f %.1f\n", n, xmin, xmax, ymin, ymax, zmin, zmax,
+			(n > 1 ? (tp - t0) / 1000 / (n - 1) : 0), dmin, dmax }'
+}
+
+# wake: a raw read resumes the part, which replays the configuration into it.
+wake() {
+	cat "$DEV/in_accel_x_raw" >/dev/null
+}
+
+# cfg_regs: the model's configuration registers (everything but data and status),
+# read after waking the part, as one line.
+cfg_regs() {
+	wake || return 1
+	sim_get 0 regs | awk '{ r = $1; sub(":", "", r) }
+		r != "0x00" && r !~ /^0x0[1-6bc]$/ && r != "0x10" { printf "%s%s ", r, $2 }'
+	echo
+}
+
+# counts_per_g PART FS_INDEX
+counts_per_g() {
+	case $1 in 8451) _c=4096 ;; 8452) _c=1024 ;; 8453) _c=256 ;; esac
+	echo $((_c >> $2))
+}
