@@ -326,3 +326,22 @@ TEST_CASE("fixture mode refuses the wrong face and keeps the state", "[procedure
     REQUIRE_FALSE(step.ok());
     CHECK(step.error().message.find("wrong face: +Z is up, expected +X") != std::string::npos);
 }
+
+TEST_CASE("registers a driver lost before any write are put back", "[procedures][rollback]") {
+    Bench bench(14, 22);
+    REQUIRE(bench.device.set_calibbias(Axis::x, 12).ok());
+    bench.device.calibbias_history.clear();
+    // The part is re-initialised under the procedure (as a driver might after a bus
+    // fault) and then the procedure fails.
+    bench.device.physics.gravity_g = {1.0, 0.0, 0.0};
+    bench.device.on_sample = [&](std::size_t n, FakeDevice::Physics&) {
+        if (n == 10) {
+            REQUIRE(bench.device.set_calibbias(Axis::x, 0).ok());
+        }
+    };
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE_FALSE(record.ok());
+    CHECK(record.error().message.find("restoring the as-found calibbias: done") !=
+          std::string::npos);
+    CHECK((*bench.device.calibbias())[0] == 12);
+}

@@ -102,6 +102,19 @@ std::string render_table(const CalibrationRecord& r) {
     auto row_i = [&](const std::string& name, const Triple& t) {
         line(fmt::format("{:<24}{:>12}{:>12}{:>12}", name, t[0], t[1], t[2]));
     };
+    for (const FaceAverage& f : r.faces) {
+        row_d(fmt::format("face {} average g", f.face), f.mean_g, "{:>12.5f}");
+    }
+    if (r.procedure == "six --face") {
+        // One face of six: there is no offset yet, only what was measured.
+        row_d("noise mg (1 sigma)", 1e3 * r.noise_g, "{:>12.3f}");
+        line(fmt::format("samples per face: {}", r.samples_per_face));
+        for (const std::string& note : r.notes) {
+            line("note: " + note);
+        }
+        line(r.pass ? "result: PASS" : "result: FAIL");
+        return out;
+    }
     row_d("as-found offset counts", static_cast<double>(r.counts_per_g) * r.as_found_offset_g,
           "{:>12.2f}");
     row_d("as-found offset mg", 1e3 * r.as_found_offset_g, "{:>12.2f}");

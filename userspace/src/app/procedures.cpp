@@ -76,9 +76,9 @@ class Session {
     // Restores everything the procedure changed and returns `error` with how that went.
     Error fail(Error error) {
         Error out = std::move(error);
-        if (calibbias_.written()) {
-            out = with_cleanup(std::move(out), calibbias_.rollback(),
-                               "restoring the as-found calibbias");
+        auto rolled_back = calibbias_.rollback();
+        if (calibbias_.rewrote() || !rolled_back) {
+            out = with_cleanup(std::move(out), rolled_back, "restoring the as-found calibbias");
         } else {
             out.message += "; no register was written";
         }
@@ -346,7 +346,7 @@ std::vector<Face> remaining_faces(const SixFaceReadings& readings) {
 // All six faces measured: solve, write, verify on the face the board lies on now.
 Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOptions& options,
                                      const Persist& persist, Session& session,
-                                     const SixProgress& progress, Face current_face,
+                                     const SixProgress& progress, std::optional<Face> current_face,
                                      CalibrationRecord record) {
     const SamplingContext ctx = session.sampling();
     auto solution = solve_six_position(progress.part_readings);
@@ -384,18 +384,36 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
     if (auto written = session.write(*target); !written) {
         return session.fail(written.error());
     }
+    // An operator lifts the board after the last face: verification waits for it to lie
+    // still on a face again. A fixture still holds the last face.
+    Face face = current_face.value_or(Face{Axis::z, +1});
+    if (!current_face) {
+        env.feedback.prompt("offsets written; lay the board still on any face to verify");
+        auto pose = wait_until_still(ctx, [](const StillPose& p) -> std::string {
+            return p.face ? std::string{} : "a face up to verify on";
+        });
+        if (!pose) {
+            return session.fail(pose.error());
+        }
+        face = *pose->face;
+    }
     const std::size_t samples = record.samples_per_face;
-    auto after = measure(ctx, samples, "verifying on the last face");
+    auto after = measure(ctx, samples, fmt::format("verifying on face {}", face.name()));
     if (!after) {
         return session.fail(after.error());
     }
+    if (detect_face(after->mean()) != face) {
+        return session.fail(
+            make_error(ErrorKind::procedure,
+                       fmt::format("the board left face {} while it was verified", face.name())));
+    }
     // The vertical axis reads its own sensitivity, not 1 g: take that out of the residual.
-    Vec3 expected = current_face.gravity();
+    Vec3 expected = face.gravity();
     for (std::size_t i = 0; i < 3; ++i) {
         expected[i] *= solution->sensitivity[i];
     }
     const Vec3 residual = after->mean() - expected;
-    record.faces.push_back(face_average(current_face, *after));
+    record.faces.push_back(face_average(face, *after));
     record.faces.back().face += " (verify)";
     record.as_left_lsb = *target;
     record.residual_g = residual;
@@ -416,7 +434,6 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
     if (auto done = session.complete(); !done) {
         return done.error();
     }
-    (void)env;
     return record;
 }
 
@@ -486,7 +503,6 @@ Result<CalibrationRecord> run_six_operator(const ProcedureEnv& env, const Proced
     SixProgress progress;
     CalibrationRecord record = session.new_record("six");
     std::optional<std::size_t> samples;
-    Face last_face = options.face;
     while (true) {
         const std::vector<Face> remaining = remaining_faces(progress.part_readings);
         if (remaining.empty()) {
@@ -531,9 +547,8 @@ Result<CalibrationRecord> run_six_operator(const ProcedureEnv& env, const Proced
         progress.noise[i] = stats->stddev();
         progress.samples[i] = stats->count();
         record.faces.push_back(face_average(face, *stats));
-        last_face = face;
     }
-    return finish_six(env, options, persist, session, progress, last_face, std::move(record));
+    return finish_six(env, options, persist, session, progress, std::nullopt, std::move(record));
 }
 
 Result<FixtureStep> run_six_fixture(const ProcedureEnv& env, const ProcedureOptions& options,

@@ -77,6 +77,7 @@ CalibbiasGuard::CalibbiasGuard(CalibbiasGuard&& other) noexcept
     : device_(other.device_),
       as_found_(other.as_found_),
       written_(other.written_),
+      rewrote_(other.rewrote_),
       committed_(other.committed_) {
     other.committed_ = true;
 }
@@ -96,9 +97,19 @@ Result<void> CalibbiasGuard::write(const Triple& lsb) {
 }
 
 Result<void> CalibbiasGuard::rollback() {
-    if (committed_ || !written_) {
+    if (committed_) {
         return success();
     }
+    if (!written_) {
+        // Nothing written by us; a driver that re-initialised the part after a bus fault
+        // may still have lost the values, so put them back only if they differ.
+        auto now = device_->calibbias();
+        if (!now || *now == as_found_) {
+            return success();
+        }
+        written_ = true;
+    }
+    rewrote_ = true;
     // The fault that ended the procedure may last a while (a stuck bus, a brown-out):
     // keep trying, axis by axis, rather than leave the board half-calibrated.
     const auto deadline = std::chrono::steady_clock::now() + rollback_patience;

@@ -46,6 +46,8 @@ class CalibbiasGuard {
 
     const Triple& as_found() const { return as_found_; }
     bool written() const { return written_; }
+    // Whether a rollback wrote the registers.
+    bool rewrote() const { return rewrote_; }
     Result<void> write(const Triple& lsb);
     void commit() { committed_ = true; }
     Result<void> rollback();
@@ -56,6 +58,7 @@ class CalibbiasGuard {
     AccelDevice* device_;
     Triple as_found_;
     bool written_ = false;
+    bool rewrote_ = false;
     bool committed_ = false;
 };
 
