@@ -53,6 +53,18 @@ static const u16 sim_hpf_cutoff_mhz[4][8][4] = {
 };
 
 /*
+ * Time step of the FF_MT and transient debounce counters in microseconds per
+ * MODS and DR (datasheet table "Relationship with the ODR"): at low rates the
+ * counter steps faster than the output data.
+ */
+static const u32 sim_debounce_step_us[4][8] = {
+	{ 1250, 2500, 5000, 10000, 20000, 20000, 20000, 20000 },
+	{ 1250, 2500, 5000, 10000, 20000, 80000, 80000, 80000 },
+	{ 1250, 2500, 2500, 2500, 2500, 2500, 2500, 2500 },
+	{ 1250, 2500, 5000, 10000, 20000, 80000, 160000, 160000 },
+};
+
+/*
  * Noise is specified at normal mode, 400 Hz (OSR 4) over a bandwidth of
  * ODR/2 = 200 Hz, so one conversion has sigma = density * sqrt(200 * 4) and
  * an output averaged over OSR conversions has density * sqrt(800 / OSR).
@@ -297,14 +309,26 @@ static s16 sim_left_justify(const struct sim_part *part, s32 counts)
 	return (s16)((u16)counts << (16 - part->info->data_bits));
 }
 
-static void sim_update_debounce(unsigned int *count, bool cond, bool clear)
+/* Debounce steps per output sample, at least one. */
+static unsigned int sim_debounce_steps(const struct sim_part *part)
 {
+	u64 step_ns = (u64)sim_debounce_step_us[sim_mods(part)][sim_dr(part)] *
+		      1000;
+
+	return max_t(u64, div64_u64(sim_period_ns(part), step_ns), 1);
+}
+
+static void sim_update_debounce(const struct sim_part *part,
+				unsigned int *count, bool cond, bool clear)
+{
+	unsigned int steps = sim_debounce_steps(part);
+
 	if (cond)
-		*count = min(*count + 1, 255U);
+		*count = min(*count + steps, 255U);
 	else if (clear)
 		*count = 0;
-	else if (*count)
-		(*count)--;
+	else
+		*count -= min(*count, steps);
 }
 
 static void sim_eval_ff_mt(struct sim_part *part, const s64 *ng)
@@ -334,7 +358,7 @@ static void sim_eval_ff_mt(struct sim_part *part, const s64 *ng)
 		if (!motion && above)
 			cond = false;
 	}
-	sim_update_debounce(&part->ff_mt_debounce, cond,
+	sim_update_debounce(part, &part->ff_mt_debounce, cond,
 			    ths_reg & SIM_THS_DBCNTM);
 	if (cond && part->ff_mt_debounce >= part->regs[SIM_REG_FF_MT_COUNT])
 		part->regs[SIM_REG_FF_MT_SRC] |= SIM_SRC_EA_FF_MT | src;
@@ -361,7 +385,7 @@ static void sim_eval_transient(struct sim_part *part, const s64 *ng)
 		if (ng[axis] < 0)
 			src |= BIT(2 * axis);
 	}
-	sim_update_debounce(&part->trans_debounce, cond,
+	sim_update_debounce(part, &part->trans_debounce, cond,
 			    ths_reg & SIM_THS_DBCNTM);
 	if (cond && part->trans_debounce >= part->regs[SIM_REG_TRANSIENT_COUNT])
 		part->regs[SIM_REG_TRANSIENT_SRC] |= SIM_SRC_EA_TRANS | src;
@@ -480,6 +504,13 @@ static void sim_make_sample(struct sim_part *part)
 		part->status |= SIM_STATUS_ZYXOW;
 	part->status |= SIM_STATUS_ZYXDR;
 
+	/* the embedded functions see up to 8 g in any range, 4 g with LNOISE */
+	for (axis = 0; axis < SIM_AXES; axis++) {
+		s64 lim = (lnoise ? 4 : 8) * SIM_NG_PER_G;
+
+		lp[axis] = clamp(lp[axis], -lim, lim);
+		hp[axis] = clamp(hp[axis], -lim, lim);
+	}
 	sim_eval_ff_mt(part, lp);
 	sim_eval_transient(part,
 			   part->regs[SIM_REG_TRANSIENT_CFG] & SIM_TRANS_HPF_BYP ?
@@ -622,6 +653,8 @@ static void sim_activate(struct sim_part *part)
 	part->sample_index = 0;
 	part->vib_phase_num = 0;
 	part->hpf_primed = false;
+	part->ff_mt_debounce = 0;
+	part->trans_debounce = 0;
 	hrtimer_start(&part->timer, ns_to_ktime(sim_period_ns(part)),
 		      HRTIMER_MODE_REL);
 }

@@ -100,6 +100,11 @@ sleep 0.3
 check_eq "freefall needs 100 samples of debounce" 0 "$(rd $A 0x16)"
 check "freefall (all axes below 0.189 g) after the debounce" wait_for 5 src_has 4
 check_eq "freefall sets EA" $((0x80)) "$(rd $A 0x16)"
+standby_write $A 0x00 0x18 40
+rd $A 0x16 >/dev/null
+wr $A 0x2a 0x29
+check "at 12.5 Hz the debounce steps every 20 ms: 40 counts within 10 samples" \
+	wait_for 2.5 src_has 4
 sim_set 0 orientation +Z
 
 # transient: high-passed, so only the step passes
@@ -110,7 +115,9 @@ sim_set 0 orientation 0 0 2000000
 check "a 1 g step on Z is a transient" wait_for 3 src_has 32
 check_eq "TRANSIENT_SRC: EA and ZTRANSE" $((0x60)) "$(rd $A 0x1e)"
 sleep 0.5
-check_eq "after the step decays: nothing new" 0 "$(rd $A 0x1e)"
+rd $A 0x1e >/dev/null
+sleep 0.2
+check_eq "once the step has decayed nothing new latches" 0 "$(rd $A 0x1e)"
 standby_write $A 0x19 0x1d 0x19
 sleep 0.1
 rd $A 0x1e >/dev/null
