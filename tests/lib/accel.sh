@@ -62,38 +62,48 @@ now_s() {
 }
 
 # ---------------------------------------------------------------- Debian's mma8452 on the model
-# Loads the model with one PART at 0x1c (plus extra model parameters) and Debian's
-# mma8452, waits for its IIO device and sets MAINLINE_DEV, MAINLINE_CLIENT.
-# Runtime PM is held on (power/control = on): mainline polls STATUS before it resumes
-# the device, so once its 2 s autosuspend has cut the supplies every read fails; the
-# scenarios that measure the part keep it powered, and 70-autosuspend looks at that.
+# Loads the model with one PART at 0x1c and Debian's mma8452, waits for its IIO device
+# and sets MAINLINE_DEV and MAINLINE_CLIENT. The board it builds, unless told otherwise:
+# - the adapter reports a NAK as -EIO (nak_errno=5), as some real adapters do: mainline
+#   polls CTRL_REG2 100-200 us after setting RST and retries only on -EIO, so with
+#   -ENXIO its probe fails whenever the part is still booting (10-probe shows it);
+# - vdd and vddio are shared rails that stay on (the model holds them through
+#   supply_test): mainline runtime-suspends during its own probe and cuts its supplies,
+#   and after that power cycle it restores only CTRL_REG1 (60-supplies shows it);
+# - runtime PM is held on (power/control = on): mainline polls STATUS before resuming
+#   the device, so after its 2 s autosuspend reads fail (70-autosuspend shows it).
+# MAINLINE_BOARD="switched-supplies" leaves the supplies to the driver; MAINLINE_NAK
+# sets nak_errno; MAINLINE_RPM=auto leaves runtime PM alone.
 mainline_attach() { # part [model args...]
-	local _part _tries
-	_part=$1
+	local _part=$1 _tries _rails
 	shift
-	sim_load parts="$_part" addrs=0x1c "$@" || return 1
+	sim_load parts="$_part" addrs=0x1c nak_errno="${MAINLINE_NAK:-5}" "$@" || return 1
+	MAINLINE_CLIENT=$(sim_info 0 client)
+	if [ "${MAINLINE_BOARD:-shared-supplies}" = shared-supplies ]; then
+		for _rails in vdd vddio; do
+			sim_set 0 supply_test "$_rails" 1 ||
+				{ not_ok "model holds $_rails on" "supply_test write failed"; return 1; }
+		done
+	fi
 	if ! modprobe mma8452; then
 		not_ok "modprobe mma8452" "modprobe failed"
 		return 1
 	fi
-	MAINLINE_CLIENT=$(sim_info 0 client)
-	# Mainline's reset poll reads CTRL_REG2 100-200 us after setting RST and gives up on
-	# the first error other than -EIO; the model stays deaf (-ENXIO) for 1 ms after a
-	# reset, so a probe succeeds only when that sleep overran. Bind again until it does
-	# and say how often it took (Documentation/testing.md, "mainline and the reset").
-	_tries=1
+	MAINLINE_PROBES=1
 	while ! wait_for 0.3 iio_dev_by_name "mma$_part"; do
-		if [ "$_tries" -ge "${MAINLINE_BIND_TRIES:-60}" ]; then
+		if [ "$MAINLINE_PROBES" -ge "${MAINLINE_BIND_TRIES:-30}" ]; then
 			dmesg | tail -n 5 | sed 's/^/#   /'
-			not_ok "mma8452 probes the simulated MMA${_part}Q" "no IIO device named mma$_part after $_tries probes"
+			not_ok "mma8452 probes the simulated MMA${_part}Q" "no IIO device named mma$_part after $MAINLINE_PROBES probes"
 			return 1
 		fi
 		echo "$MAINLINE_CLIENT" >/sys/bus/i2c/drivers/mma8452/bind 2>/dev/null
-		_tries=$((_tries + 1))
+		MAINLINE_PROBES=$((MAINLINE_PROBES + 1))
 	done
-	[ "$_tries" -eq 1 ] || log "mma$_part: mainline's probe succeeded at attempt $_tries (its reset poll gives up on -ENXIO)"
+	[ "$MAINLINE_PROBES" -eq 1 ] || log "mma$_part: mainline's probe succeeded at attempt $MAINLINE_PROBES"
 	MAINLINE_DEV=$(iio_dev_by_name "mma$_part")
-	echo on >"/sys/bus/i2c/devices/$MAINLINE_CLIENT/power/control" || return 1
+	if [ "${MAINLINE_RPM:-on}" = on ]; then
+		echo on >"/sys/bus/i2c/devices/$MAINLINE_CLIENT/power/control" || return 1
+	fi
 	return 0
 }
 

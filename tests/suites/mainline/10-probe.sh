@@ -36,5 +36,26 @@ for part in 8451 8452 8453; do
 	mainline_detach
 	check "mma$part: driver and model unload" test ! -e "$dev"
 done
+# The same probe on an adapter that reports a NAK as -ENXIO (the model's default, and
+# what the I2C fault-code convention asks for): mainline retries its CTRL_REG2 poll only
+# on -EIO, so it fails whenever the 100-200 us sleep after RST ends before the part's
+# boot (1 ms in the model, an unverified figure). Five binds; the count is information.
+sim_load parts=8451 addrs=0x1c nak_errno=6
+client=$(sim_info 0 client)
+modprobe mma8452
+bound=0
+for attempt in 1 2 3 4 5; do
+	if [ -e "/sys/bus/i2c/drivers/mma8452/$client" ]; then
+		bound=$((bound + 1))
+		echo "$client" >/sys/bus/i2c/drivers/mma8452/unbind
+	fi
+	echo "$client" >/sys/bus/i2c/drivers/mma8452/bind 2>/dev/null
+done
+[ -e "/sys/bus/i2c/drivers/mma8452/$client" ] && bound=$((bound + 1))
+log "with -ENXIO NAKs mainline bound $bound of 6 probes; the others gave up during the part's reset"
+check_eq "every probe reset the part once (6 probes)" 6 "$(sim_counter 0 resets)"
+MAINLINE_CLIENT=$client
+mainline_detach
+
 dmesg_clean "no kernel warnings while binding the three parts"
 bench_end
