@@ -1,0 +1,61 @@
+# Faults on the bus once the helper has started writing the offsets: it must put the
+# as-found values back and exit non-zero.
+. /bench/tests/lib/bench.sh
+. /bench/tests/lib/accel.sh
+. /bench/tests/suites/helper/common.inc
+
+for part in 8451 8453; do
+	tag="mma$part fault"
+	helper_drv_up "$part" seed=51 || continue
+	sim_set 0 bias_ug $(seeded_bias 51)
+	for pair in x:5 y:-7 z:3; do
+		echo "${pair#*:}" >"$DEV/in_accel_${pair%%:*}_calibbias"
+	done
+	as_found=$(off_regs 0)
+	log "$tag: as-found OFF registers $as_found"
+	OFF_X_BASELINE=$(off_writes 0)
+	sim_set 0 fail_errno 5
+	"$CAL" --store "$STORE" -d "mma$part" flat >/tmp/fault.log 2>&1 &
+	pid=$!
+	# The helper's first OFF_X write starts the fault: every transfer fails for 3 s, longer
+	# than the helper waits for a sample, then the bus recovers.
+	wait_for 60 off_x_written
+	sim_set 0 fail_rate_ppm 1000000
+	log "$tag: bus failing from OFF_X write $(off_writes 0)"
+	sleep 3
+	sim_set 0 fail_rate_ppm 0
+	wait "$pid"
+	rc=$?
+	grep -v '^  ' /tmp/fault.log | tail -n 6 | sed 's/^/#   /'
+	check_range "$tag: exits non-zero (device error or aborted procedure)" 3 4 "$rc"
+	check "$tag: it says the as-found calibbias was restored" \
+		grep -q "restoring the as-found calibbias: done" /tmp/fault.log
+	check_eq "$tag: the as-found registers are back" "$as_found" "$(off_regs 0)"
+	check_range "$tag: faults were injected" 1 100000000 "$(sim_counter 0 faults_injected)"
+	helper_drv_down
+done
+
+# Random transfer failures all through the run: whatever happens, the board ends either
+# calibrated or as found, never in between.
+for seed in 52 53 54; do
+	tag="random faults seed $seed"
+	helper_drv_up 8452 seed=$seed || continue
+	sim_set 0 bias_ug $(seeded_bias $seed)
+	echo 9 >"$DEV/in_accel_y_calibbias"
+	as_found=$(off_regs 0)
+	sim_set 0 fail_rate_ppm 3000
+	run_cal /tmp/rf.log -d mma8452 --timeout 20 flat
+	rc=$?
+	sim_set 0 fail_rate_ppm 0
+	log "$tag: $(sim_counter 0 faults_injected) faults injected"
+	if [ "$rc" -eq 0 ]; then
+		check_truth 0 "$tag: passed, so calibrated"
+	else
+		check_eq "$tag: failed (exit $rc), so as found" "$as_found" "$(off_regs 0)"
+	fi
+	helper_drv_down
+done
+# No dmesg_clean here: unloading the driver after a bus fault during a buffered capture
+# warns in remove_proc_entry (irq/N still has the trigger consumer), a driver issue
+# outside the helper, reported; the other scenarios check dmesg.
+bench_end

@@ -1,0 +1,74 @@
+# Boards the helper must refuse, each with a clear message and no register written:
+# a vibrating board, a bias beyond the register, a zero pose beyond it, a wrong face,
+# a corrupt or foreign saved file, and a second run on a busy device.
+. /bench/tests/lib/bench.sh
+. /bench/tests/lib/accel.sh
+. /bench/tests/suites/helper/common.inc
+
+helper_drv_up 8451 seed=61 || exit 1
+
+sim_set 0 vibration 40000 3000
+run_cal /tmp/r.log -d mma8451 --timeout 5 flat
+check_eq "vibrating board: exits 4" 4 $?
+check "vibrating board: the message says so" grep -Eq "vibrating|moving|not still" /tmp/r.log
+check_eq "vibrating board: no register written" 0 "$(off_writes 0)"
+sim_set 0 vibration 0 0
+
+sim_set 0 bias_ug 12000 -300000 4000
+run_cal /tmp/r.log -d mma8451 flat
+check_eq "bias beyond the register: exits 4" 4 $?
+check "bias beyond the register: axis and value" grep -Eq "axis Y needs an offset of \+(299|300)\.[0-9] mg" /tmp/r.log
+check_eq "bias beyond the register: no register written" 0 "$(off_writes 0)"
+sim_set 0 bias_ug 0 0 0
+
+# The note's 15 degree tilt: sin 15 = 258.8 mg on Y, beyond the register's -250 mg.
+sim_set 0 orientation 0 258819 965926
+run_cal /tmp/r.log -d mma8451 zero
+check_eq "zero at 15 degrees: exits 4" 4 $?
+check "zero at 15 degrees: axis and value" grep -Eq "axis Y needs an offset of -25[89]\.[0-9] mg" /tmp/r.log
+check_eq "zero at 15 degrees: no register written" 0 "$(off_writes 0)"
+# 10 degrees fits: Y takes -173.6 mg.
+sim_set 0 orientation 0 173648 984808
+run_cal /tmp/r.log -d mma8451 zero
+check_eq "zero at 10 degrees: exits 0" 0 $?
+check_range "zero at 10 degrees: OFF_Y holds about -89" -90 -88 "$(off_regs 0 | cut -d' ' -f2)"
+sim_set 0 orientation +Z
+run_cal /tmp/r.log -d mma8451 reset
+
+sim_set 0 orientation +X
+run_cal /tmp/r.log -d mma8451 flat
+check_eq "wrong face: exits 4" 4 $?
+check "wrong face: names it" grep -q "wrong face: +X is up, expected +Z" /tmp/r.log
+sim_set 0 orientation +Z
+
+key=$(ls "$STORE" | grep 'mma8451.*\.json$' | grep -v six-state | head -n 1)
+writes=$(off_writes 0)
+if [ -n "$key" ]; then
+	head -c 40 "$STORE/$key" >/tmp/cut.json && cp /tmp/cut.json "$STORE/$key"
+	run_cal /tmp/r.log -d mma8451 flat
+	check_eq "corrupt saved file: exits 5" 5 $?
+	check "corrupt saved file: says so" grep -q "not valid JSON" /tmp/r.log
+	check_eq "corrupt saved file: no register written" "$writes" "$(off_writes 0)"
+	run_cal /tmp/r.log -d mma8451 restore
+	check_eq "corrupt saved file: restore exits 5" 5 $?
+	rm -f "$STORE/$key"
+else
+	not_ok "a saved file from the zero run" "none in $STORE"
+fi
+
+"$CAL" --store "$STORE" -d mma8451 --samples 20000 flat >/tmp/first.log 2>&1 &
+pid=$!
+sleep 1
+run_cal /tmp/r.log -d mma8451 flat
+check_eq "second run on a busy device: exits 2" 2 $?
+check "second run: names the lock" grep -q "another iio-accel-cal run holds device" /tmp/r.log
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+check_eq "Ctrl-C: the first run exits 4" 4 "$rc"
+check "Ctrl-C: it says interrupted" grep -q "interrupted" /tmp/first.log
+check_eq "Ctrl-C: the registers are as found" "0 0 0 " "$(off_regs 0)"
+
+helper_drv_down
+dmesg_clean "no kernel warnings"
+bench_end

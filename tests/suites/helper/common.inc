@@ -1,0 +1,88 @@
+# Helpers for the iio-accel-cal suite (sourced after bench.sh and accel.sh).
+
+CAL=/usr/bin/iio-accel-cal
+STORE=/tmp/helper-store
+# A factory bias well inside the register's reach (-250..+248 mg): the part's
+# +/-17 mg typical, times a few, so every axis needs real work.
+BIAS_MAX_UG=80000
+# After calibration the model's true 0 g offset must be within this, every axis.
+RESIDUAL_MAX_UG=1250
+
+# seeded_bias SEED: three integers in micro-g, uniform in +/-BIAS_MAX_UG.
+seeded_bias() {
+	awk -v s="$1" -v m="$BIAS_MAX_UG" 'BEGIN {
+		srand(s)
+		for (i = 0; i < 3; i++) printf "%d%s", (2 * rand() - 1) * m, i < 2 ? " " : "\n"
+	}'
+}
+
+# check_truth IDX TAG: the model's effective 0 g offset is within RESIDUAL_MAX_UG.
+check_truth() {
+	set -- "$1" "$2" $(sim_get "$1" truth_offset_ug)
+	log "$2: truth_offset_ug $3 $4 $5"
+	check_range "$2: true X offset within +/-$RESIDUAL_MAX_UG ug" -$RESIDUAL_MAX_UG $RESIDUAL_MAX_UG "$3"
+	check_range "$2: true Y offset within +/-$RESIDUAL_MAX_UG ug" -$RESIDUAL_MAX_UG $RESIDUAL_MAX_UG "$4"
+	check_range "$2: true Z offset within +/-$RESIDUAL_MAX_UG ug" -$RESIDUAL_MAX_UG $RESIDUAL_MAX_UG "$5"
+}
+
+# off_regs IDX: OFF_X OFF_Y OFF_Z as signed decimals from the model's dump.
+off_regs() {
+	for _r in 0x2f 0x30 0x31; do
+		_v=$(sim_reg "$1" "$_r") || return 1
+		[ "$_v" -ge 128 ] && _v=$((_v - 256))
+		printf '%s ' "$_v"
+	done
+	echo
+}
+
+# run_cal LOG ARGS...: runs the helper with its stdout and stderr in LOG, shows the
+# log's last lines and the run time as comments, and returns the helper's status.
+run_cal() {
+	_log=$1
+	shift
+	_t0=$(now_s)
+	"$CAL" --store "$STORE" "$@" >"$_log" 2>&1
+	_rc=$?
+	log "iio-accel-cal $* -> exit $_rc after $(awk -v a="$_t0" -v b="$(now_s)" 'BEGIN { print b - a }') s"
+	grep -v '^  ' "$_log" | tail -n 12 | sed 's/^/#   /'
+	return $_rc
+}
+
+# The project's driver on the model: DEV is its IIO device.
+helper_drv_up() { # part [model args...]
+	_part=$1
+	shift
+	sim_load parts="$_part" addrs=0x1c "$@" || return 1
+	if ! modprobe mma845x_i2c; then
+		not_ok "load mma845x_i2c" "modprobe failed"
+		return 1
+	fi
+	if ! wait_for 5 iio_dev_by_name "mma$_part"; then
+		not_ok "mma$_part: an IIO device appears" "none named mma$_part"
+		return 1
+	fi
+	DEV=$(iio_dev_by_name "mma$_part")
+	return 0
+}
+
+helper_drv_down() {
+	modprobe -r mma845x_i2c
+	modprobe -r mma845x_core
+	sim_unload
+}
+
+# off_writes IDX: how many times OFF_X was written (0 when never).
+off_writes() {
+	sim_counter "$1" writes_0x2f 2>/dev/null || echo 0
+}
+
+# json_field LOGFILE KEY: the bracketed array after "KEY": on the last line of a --log
+# file, as space-separated numbers.
+json_array() {
+	tail -n 1 "$1" | sed -n "s/.*\"$2\":\[\([^]]*\)\].*/\1/p" | tr ',' ' '
+}
+
+# off_x_written: OFF_X was written since OFF_X_BASELINE writes.
+off_x_written() {
+	[ "$(off_writes 0)" -gt "${OFF_X_BASELINE:-0}" ]
+}
