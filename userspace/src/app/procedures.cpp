@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include <fmt/format.h>
 
@@ -57,7 +58,8 @@ class Session {
                                counts_per_g_,
                                options_.limits.max_noise_mg * 1e-3,
                                options_.timeout,
-                               window_samples_};
+                               window_samples_,
+                               samples_taken_.get()};
     }
     int counts_per_g() const { return counts_per_g_; }
     const Triple& as_found() const { return calibbias_.as_found(); }
@@ -102,6 +104,8 @@ class Session {
     // The notes so far, and how the samples were taken.
     std::vector<std::string> final_notes() const {
         std::vector<std::string> out = notes_;
+        out.push_back(fmt::format("{} samples at {} Hz: {:.2f} s of device time", *samples_taken_,
+                                  odr_hz_, device_time_s()));
         if (env_.device.sampling_path() == SamplingPath::buffer) {
             out.push_back("sampled through the IIO buffer");
         } else {
@@ -109,6 +113,8 @@ class Session {
         }
         return out;
     }
+
+    double device_time_s() const { return odr_hz_ > 0 ? *samples_taken_ / odr_hz_ : 0.0; }
 
     CalibrationRecord new_record(const std::string& procedure) const {
         CalibrationRecord record;
@@ -188,6 +194,7 @@ class Session {
         if (!rate) {
             return rate.error();
         }
+        odr_hz_ = *rate;
         window_samples_ = std::clamp<std::size_t>(static_cast<std::size_t>(*rate / 4.0), 8, 64);
         return success();
     }
@@ -197,7 +204,10 @@ class Session {
     SettingsGuard settings_;
     CalibbiasGuard calibbias_;
     int counts_per_g_ = 0;
+    double odr_hz_ = 0.0;
     std::size_t window_samples_ = 16;
+    // On the heap so the count survives the Session's moves.
+    std::unique_ptr<std::size_t> samples_taken_ = std::make_unique<std::size_t>(0);
     std::vector<std::string> notes_;
 };
 
@@ -311,6 +321,7 @@ Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const Procedure
     record.checks = check_limits(measured, options.limits);
     record.pass = all_pass(record.checks);
     record.notes = session.final_notes();
+    record.device_time_s = session.device_time_s();
     if (!record.pass) {
         record.notes.push_back("limits failed: the as-found calibbias is restored");
         if (auto r = session.abandon(); !r) {
@@ -421,6 +432,7 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
         Measurements{part_offset, record.noise_g, residual, solution->sensitivity}, options.limits);
     record.pass = all_pass(record.checks);
     record.notes = session.final_notes();
+    record.device_time_s = session.device_time_s();
     if (!record.pass) {
         record.notes.push_back("limits failed: the as-found calibbias is restored");
         if (auto r = session.abandon(); !r) {
@@ -486,6 +498,7 @@ Result<CalibrationRecord> run_verify(const ProcedureEnv& env, const ProcedureOpt
         options.limits);
     record.pass = all_pass(record.checks);
     record.notes = session.final_notes();
+    record.device_time_s = session.device_time_s();
     if (auto done = session.complete(); !done) {
         return done.error();
     }
@@ -618,6 +631,7 @@ Result<FixtureStep> run_six_fixture(const ProcedureEnv& env, const ProcedureOpti
         record.procedure = "six --face";
         record.noise_g = stats->stddev();
         record.notes = session.final_notes();
+        record.device_time_s = session.device_time_s();
         record.notes.push_back(
             fmt::format("face {} recorded; remaining: {}", face.name(), face_list(remaining)));
         record.checks = check_limits(Measurements{{}, record.noise_g, std::nullopt, std::nullopt},

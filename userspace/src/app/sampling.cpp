@@ -53,6 +53,9 @@ Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::
         return success();
     };
     auto sampled = ctx.device.sample(count, sink);
+    if (ctx.samples_taken != nullptr) {
+        *ctx.samples_taken += total.count();
+    }
     if (!sampled) {
         return sampled.error();
     }
@@ -81,6 +84,9 @@ Result<StillPose> wait_until_still(const SamplingContext& ctx, const PoseFilter&
             return success();
         };
         auto sampled = ctx.device.sample(ctx.window_samples, sink);
+        if (ctx.samples_taken != nullptr) {
+            *ctx.samples_taken += window.count();
+        }
         if (!sampled) {
             return sampled.error();
         }

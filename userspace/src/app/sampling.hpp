@@ -20,6 +20,8 @@ struct SamplingContext {
     double max_noise_g;
     std::chrono::milliseconds timeout;
     std::size_t window_samples;
+    // Counts every sample taken, for the device time a procedure costs.
+    std::size_t* samples_taken = nullptr;
 };
 
 // Averages `count` samples; fails if the board moves meanwhile (judged window by window).

@@ -42,6 +42,7 @@ struct CalibrationRecord {
     std::optional<Vec3> residual_g;
     Vec3 noise_g{};
     std::size_t samples_per_face = 0;
+    double device_time_s = 0.0;  // samples taken / ODR, this run
     std::optional<SixPositionSolution> six;
     std::optional<LeastSquaresFit> lsq;
     std::vector<FaceAverage> faces;
