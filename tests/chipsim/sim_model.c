@@ -521,6 +521,17 @@ static void sim_make_sample(struct sim_part *part)
 	part->counters[SIM_CNT_SAMPLES_GENERATED]++;
 }
 
+/* Draining below the watermark also ends the FIFO interrupt, unless F_OVF. */
+static void sim_fifo_pop(struct sim_part *part)
+{
+	unsigned int wmrk = part->regs[SIM_REG_F_SETUP] & SIM_F_WMRK_MASK;
+
+	part->fifo_head = (part->fifo_head + 1) % SIM_FIFO_DEPTH;
+	part->fifo_count--;
+	if (!part->fifo_ovf && (!wmrk || part->fifo_count < wmrk))
+		part->src_fifo = false;
+}
+
 static u8 sim_f_status(const struct sim_part *part)
 {
 	unsigned int wmrk = part->regs[SIM_REG_F_SETUP] & SIM_F_WMRK_MASK;
@@ -608,10 +619,8 @@ u8 sim_read_reg(struct sim_part *part, u8 reg)
 		}
 		if (sim_fifo_on(part) && part->fifo_count &&
 		    (reg == SIM_REG_OUT_Z_LSB ||
-		     (reg == SIM_REG_OUT_Z_MSB && fread))) {
-			part->fifo_head = (part->fifo_head + 1) % SIM_FIFO_DEPTH;
-			part->fifo_count--;
-		}
+		     (reg == SIM_REG_OUT_Z_MSB && fread)))
+			sim_fifo_pop(part);
 		return v;
 	case SIM_REG_FF_MT_SRC:
 	case SIM_REG_TRANSIENT_SRC:

@@ -63,6 +63,42 @@ check "samples_generated counts every conversion" test "$gen" -ge 32
 check_eq "the 8452 has no F_SETUP" 0 "$(wr 0x1d 0x09 0x40 && rd 0x1d 0x09)"
 check_eq "the 8452 STATUS stays the data status" 0 "$(rd 0x1d 0x00)"
 
+# the FIFO interrupt also ends when the FIFO drains below the watermark
+src_fifo() { [ $(($(rd $A 0x0c) & 0x40)) -ne 0 ]; }
+wr $A 0x2a 0 && wr $A 0x09 0 && wr $A 0x09 0x94
+wr $A 0x2a 0x29
+check "at 12.5 Hz the watermark (20) raises SRC_FIFO" wait_for 4 src_fifo
+wr $A 0x2a 0
+n=$(($(sim_reg 0 0x00) & 63))
+check_range "stopped between the watermark and full" 20 31 "$n"
+drain $((n - 19)) >/dev/null
+check_eq "drained to 19, F_STATUS unread: SRC_FIFO is gone" 0 "$(rd $A 0x0c)"
+
+# high-pass cutoff: after a step each HPF_OUT sample is alpha = ODR / (ODR +
+# 2 pi fc) times the one before, fc from the table for MODS, ODR and SEL
+hpf_ratio() { # CTRL1 CTRL2 SEL
+	wr $A 0x2a 0 && sim_set 0 orientation +Z || return 1
+	wr $A 0x2b "$2" && wr $A 0x0e 0x10 && wr $A 0x0f "$3" || return 1
+	wr $A 0x09 0 && wr $A 0x09 0x80 && wr $A 0x2a "$1" || return 1
+	sleep 0.05
+	sim_set 0 orientation 0 0 2000000
+	wait_for 5 fifo_full || return 1
+	wr $A 0x2a 0
+	drain 32 | awk '{ for (i = 3; i <= NF; i += 3) if ($i > 0) z[++n] = $i }
+		END { if (n < 3) exit 1; printf "%.4f\n", z[2] / z[1] }'
+}
+alpha() { # ODR FC
+	awk -v o="$1" -v f="$2" 'BEGIN { printf "%.4f\n", o / (o + 6.2831853 * f) }'
+}
+r=$(hpf_ratio 0x19 0x00 0)
+check_near "normal, 100 Hz, SEL=0 (4 Hz): step ratio $r" "$(alpha 100 4)" "$r" 0.003
+r=$(hpf_ratio 0x21 0x00 2)
+check_near "normal, 50 Hz, SEL=2 (0.5 Hz): step ratio $r" "$(alpha 50 0.5)" "$r" 0.003
+r=$(hpf_ratio 0x21 0x02 0)
+check_near "high resolution, 50 Hz, SEL=0 (16 Hz): step ratio $r" "$(alpha 50 16)" "$r" 0.003
+wr $A 0x2b 0 && wr $A 0x0e 0 && wr $A 0x0f 0
+sim_set 0 orientation +Z
+
 # determinism: the same seed and register writes give the same samples
 sim_set 0 noise_ug_rthz 126 99
 capture() { # SEED
