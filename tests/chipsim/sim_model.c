@@ -693,11 +693,15 @@ int sim_write_reg(struct sim_part *part, u8 reg, u8 val)
 
 	switch (reg) {
 	case SIM_REG_CTRL1:
-		if (active) {
-			/* only the ACTIVE bit may change outside standby */
+		/*
+		 * Only the ACTIVE bit may change outside standby. A write that
+		 * clears ACTIVE is the standby transition itself and is taken
+		 * whole, so the common "write 0 to stop" idiom stays legal.
+		 */
+		if (active && (val & SIM_CTRL1_ACTIVE)) {
 			if ((val ^ old) & ~SIM_CTRL1_ACTIVE)
 				part->counters[SIM_CNT_ACTIVE_WRITE_VIOLATIONS]++;
-			val = (old & ~SIM_CTRL1_ACTIVE) | (val & SIM_CTRL1_ACTIVE);
+			val = old;
 		}
 		part->regs[reg] = val;
 		if (!active && (val & SIM_CTRL1_ACTIVE))

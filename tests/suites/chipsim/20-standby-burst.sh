@@ -36,6 +36,10 @@ wr $A 0x2a 0x38
 check_eq "clearing ACTIVE alone is no violation" 6 "$(viol)"
 check_eq "SYSMOD reads STANDBY" 0 "$(rd $A 0x0b)"
 check_eq "standby kept DR=1.56 Hz" $((0x38)) "$(rd $A 0x2a)"
+wr $A 0x2a 0x39
+wr $A 0x2a 0x00
+check_eq "writing 0 while active is the standby transition, taken whole" "0 6" "$(rd $A 0x2a) $(viol)"
+wr $A 0x2a 0x38
 wr $A 0x0e 0x01
 wr $A 0x2f 0x05
 check_eq "XYZ_DATA_CFG takes a write in standby" 1 "$(rd $A 0x0e)"
@@ -44,7 +48,7 @@ wr $A 0x0d 0x00
 check_eq "WHO_AM_I ignores writes" $((0x1a)) "$(rd $A 0x0d)"
 check_eq "no violation in standby" 6 "$(viol)"
 check_eq "writes_0x0e counts both writes" 2 "$(sim_counter 0 writes_0x0e)"
-check_eq "writes_0x2a counts CTRL_REG1 writes" 3 "$(sim_counter 0 writes_0x2a)"
+check_eq "writes_0x2a counts CTRL_REG1 writes" 6 "$(sim_counter 0 writes_0x2a)"
 
 # burst reads, FIFO off: STATUS X Y Z, then the address wraps to STATUS
 standby_write $A 0x19 0x0e 0x00 0x2f 0x00
