@@ -23,6 +23,13 @@ for part in 8451 8452 8453; do
 	check_eq "$tag: the user's 4 g scale is restored" "$user_scale" "$(cat "$DEV/in_accel_scale")"
 	check_eq "$tag: the user's ODR is restored" "$odr" "$(cat "$DEV/in_accel_sampling_frequency")"
 	check "$tag: JSON names the serial" grep -q "\"serial\": \"SN$part\"" /tmp/flat.log
+	writes=$(off_writes 0)
+	run_cal /tmp/verify.log -d "mma$part" verify
+	check_eq "$tag: verify after calibration passes" 0 $?
+	check_eq "$tag: verify wrote no OFF register" "$writes" "$(off_writes 0)"
+	run_cal /tmp/show.log -d "mma$part" show
+	check "$tag: show lists the saved calibration" grep -q "^saved .* by flat" /tmp/show.log
+	check "$tag: list names the device" sh -c "$CAL list | grep -q mma$part"
 	left=$(off_regs 0)
 	run_cal /tmp/reset.log -d "mma$part" reset
 	check_eq "$tag: reset exits 0" 0 $?

@@ -62,6 +62,9 @@ helper_drv_up() { # part [model args...]
 		return 1
 	fi
 	DEV=$(iio_dev_by_name "mma$_part")
+	# The scenarios read the part's registers through the model: keep it powered, or
+	# runtime PM may show them at their power-off defaults until the driver resumes it.
+	echo on >"/sys/bus/i2c/devices/$(sim_info 0 client)/power/control" || return 1
 	return 0
 }
 

@@ -45,23 +45,35 @@ Result<void> SettingsGuard::restore() {
         return success();
     }
     restored_ = true;
-    // Every setting is attempted even when one fails; the first failure is reported.
-    std::optional<Error> first;
-    if (auto r = device_->set_scale(scale_); !r && !first) {
-        first = r.error();
-    }
-    if (auto r = device_->set_sampling_frequency(odr_); !r && !first) {
-        first = r.error();
-    }
-    if (oversampling_) {
-        if (auto r = device_->set_oversampling_ratio(*oversampling_); !r && !first) {
-            first = r.error();
+    // Each setting is retried until it sticks or the patience runs out, like the
+    // calibbias: a fault that ended the procedure may still be on the bus.
+    const auto deadline = std::chrono::steady_clock::now() + CalibbiasGuard::rollback_patience;
+    std::array<bool, 3> done{false, false, !oversampling_.has_value()};
+    std::optional<Error> last;
+    while (true) {
+        auto attempt = [&](bool& flag, Result<void> r) {
+            flag = r.ok();
+            if (!r) {
+                last = r.error();
+            }
+        };
+        if (!done[0]) {
+            attempt(done[0], device_->set_scale(scale_));
         }
+        if (!done[1]) {
+            attempt(done[1], device_->set_sampling_frequency(odr_));
+        }
+        if (!done[2]) {
+            attempt(done[2], device_->set_oversampling_ratio(*oversampling_));
+        }
+        if (done[0] && done[1] && done[2]) {
+            return success();
+        }
+        if (std::chrono::steady_clock::now() >= deadline) {
+            return make_error(last->kind, "restoring the device's settings: " + last->message);
+        }
+        std::this_thread::sleep_for(CalibbiasGuard::rollback_retry_interval);
     }
-    if (first) {
-        return make_error(first->kind, "restoring the device's settings: " + first->message);
-    }
-    return success();
 }
 
 Result<CalibbiasGuard> CalibbiasGuard::capture(AccelDevice& device) {
