@@ -345,3 +345,33 @@ TEST_CASE("registers a driver lost before any write are put back", "[procedures]
           std::string::npos);
     CHECK((*bench.device.calibbias())[0] == 12);
 }
+
+TEST_CASE("operator mode verifies once the board lies on a face again", "[procedures][six]") {
+    Bench bench(12, 23);
+    bench.device.physics.bias_g = {0.02, 0.01, -0.03};
+    bench.device.physics.gain = {1.01, 1.0, 0.99};
+    const std::array<Face, 6> order{Face{Axis::x, +1}, Face{Axis::x, -1}, Face{Axis::y, +1},
+                                    Face{Axis::y, -1}, Face{Axis::z, -1}, Face{Axis::z, +1}};
+    // Each face for 3000 samples; once the offsets are written the operator holds the board
+    // tilted for a while, then lays it on -X.
+    std::optional<std::size_t> written_at;
+    bench.device.on_sample = [&](std::size_t n, FakeDevice::Physics& p) {
+        if (!written_at && !bench.device.calibbias_history.empty()) {
+            written_at = n;
+        }
+        if (!written_at) {
+            p.gravity_g = order[std::min<std::size_t>(n / 3000, 5)].gravity();
+        } else if (n < *written_at + 1000) {
+            p.gravity_g = {0.577, 0.577, 0.577};
+        } else {
+            p.gravity_g = {-1.0, 0.0, 0.0};
+        }
+    };
+    bench.options.samples = 500;
+    auto record = run_six_operator(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK(record->pass);
+    CHECK(record->faces.back().face == "-X (verify)");
+    CHECK(max_abs_mg(*record->residual_g) <= 1.25);
+    CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+}

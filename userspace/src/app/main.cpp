@@ -1,4 +1,6 @@
 #include <csignal>
+#include <cstdio>
+#include <exception>
 
 #include "app/cli.hpp"
 
@@ -19,5 +21,11 @@ int main(int argc, char** argv) {
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, nullptr);
     sigaction(SIGTERM, &action, nullptr);
-    return accelcal::run_cli(argc, argv, cancel_token);
+    try {
+        return accelcal::run_cli(argc, argv, cancel_token);
+    } catch (const std::exception& e) {
+        // Only a defect gets here (user errors are values); say so rather than abort.
+        std::fprintf(stderr, "iio-accel-cal: internal error: %s\n", e.what());
+        return accelcal::exit_device_error;
+    }
 }
