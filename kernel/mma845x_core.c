@@ -505,6 +505,7 @@ static int mma845x_update_config(struct mma845x_data *data,
 				 const struct mma845x_reg_update *updates, unsigned int count)
 {
 	unsigned int ctrl1, old[8], new, i, done = 0;
+	u8 stale[MMA845X_SAMPLE_BYTES];
 	bool changed = false, active;
 	int ret;
 
@@ -550,6 +551,13 @@ static int mma845x_update_config(struct mma845x_data *data,
 	}
 
 	if (active) {
+		/*
+		 * Drop the sample taken with the old settings, so that the next
+		 * raw read waits for one taken with the new. A running buffer
+		 * keeps its samples: they were real.
+		 */
+		if (!data->fifo_on && !data->drdy_on)
+			regmap_bulk_read(data->regmap, MMA845X_OUT_X_MSB, stale, sizeof(stale));
 		ret = regmap_set_bits(data->regmap, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_ACTIVE);
 		if (ret) {
 			mma845x_cache_write(data, MMA845X_CTRL_REG1, ctrl1);
@@ -602,7 +610,7 @@ static int mma845x_read_sample(struct mma845x_data *data, __be16 axes[3])
 		if (buf[0] & MMA845X_STATUS_ZYXDR)
 			break;
 		if (waited_us >= timeout_us)
-			return -ETIMEDOUT;
+			return -ENODATA;
 		usleep_range(period_us / 4, period_us / 4 + 100);
 		waited_us += period_us / 4;
 	}
@@ -628,7 +636,7 @@ static int mma845x_check_lost_state(struct mma845x_data *data)
 	if (ret)
 		return ret;
 	if (hw_ctrl1 == cached_ctrl1)
-		return -ETIMEDOUT;
+		return -ETIMEDOUT;	/* configured, yet no data: report the wait */
 
 	dev_warn(data->dev, "part lost its configuration (CTRL_REG1 0x%02x, expected 0x%02x), restoring\n",
 		 hw_ctrl1, cached_ctrl1);
@@ -649,10 +657,12 @@ static int mma845x_read_axis(struct mma845x_data *data, const struct iio_chan_sp
 	ret = mma845x_recover(data);
 	if (!ret)
 		ret = mma845x_read_sample(data, axes);
-	if (ret == -ETIMEDOUT) {
+	if (ret == -ENODATA) {
 		ret = mma845x_check_lost_state(data);
 		if (!ret)
 			ret = mma845x_read_sample(data, axes);
+		if (ret == -ENODATA)
+			ret = -ETIMEDOUT;
 	}
 	mutex_unlock(&data->lock);
 

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Lints the driver on every bench kernel: a W=1 build and a sparse (C=1) build
+# must print no warning, and checkpatch --strict must find nothing in kernel/.
+# Exits non-zero on any finding. Builds go to build/lint/<kernel>/, apart from
+# the bench's own module builds.
+set -uo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+cache=${MMA845X_CACHE:-$top/.cache}
+. "$top/scripts/kernels.sh"
+checkpatch=$cache/checkpatch/scripts/checkpatch.pl
+kernels=("$@")
+[ ${#kernels[@]} -gt 0 ] || kernels=("${BENCH_KERNELS[@]}")
+failed=0
+
+finding() {
+	echo "lint: $*" >&2
+	failed=1
+}
+
+# build KERNEL LABEL MAKE-ARGS...: a clean build whose output must be empty.
+build() {
+	local name=$1 label=$2 kdir dst out cross=()
+	shift 2
+	kdir=$(kernel_kdir "$name" "$cache/kernels")
+	if [ ! -d "$kdir" ]; then
+		finding "$name: no headers in $kdir (run 'make deps')"
+		return
+	fi
+	[ "$(kernel_arch "$name")" = arm64 ] && cross=(ARCH=arm64 CROSS_COMPILE=aarch64-linux-gnu-)
+	dst=$top/build/lint/$name/$label
+	rm -rf "$dst"
+	mkdir -p "$dst"
+	cp -p "$top"/kernel/*.c "$top"/kernel/*.h "$top"/kernel/Kbuild "$dst/"
+	local rc=0
+	make -s -C "$kdir" M="$dst" "${cross[@]}" "$@" modules >"$dst.log" 2>&1 || rc=$?
+	# Only diagnostics count: kbuild's own notices are not findings.
+	out=$(grep -v -e '^Skipping BTF generation' \
+		-e '^make\[[0-9]*\]: \(Entering\|Leaving\) directory' "$dst.log")
+	if [ "$rc" -ne 0 ] || [ -n "$out" ]; then
+		[ -n "$out" ] && printf '%s\n' "$out" >&2
+		finding "$name: $label build is not clean (make exit $rc)"
+	else
+		echo "lint: $name: $label clean"
+	fi
+}
+
+for k in "${kernels[@]}"; do
+	build "$k" W=1 W=1
+	build "$k" sparse C=1
+done
+
+if [ ! -f "$checkpatch" ]; then
+	finding "no checkpatch at $checkpatch (run 'make deps')"
+else
+	for f in "$top"/kernel/*.c "$top"/kernel/*.h; do
+		if ! out=$(perl "$checkpatch" --strict --no-tree --quiet --show-types -f "$f" 2>&1) ||
+			[ -n "$out" ]; then
+			printf '%s\n' "$out" >&2
+			finding "checkpatch: ${f#"$top"/}"
+		fi
+	done
+	[ "$failed" = 0 ] && echo "lint: checkpatch --strict clean on kernel/*.c kernel/*.h"
+fi
+exit $failed
