@@ -102,11 +102,11 @@ TEST_CASE("the default sample count follows the measured noise", "[procedures][f
     auto b = run_flat(noisy.env(), noisy.options, noisy.persist);
     REQUIRE(a.ok());
     REQUIRE(b.ok());
-    // N = (3 sigma / 0.2 mg)^2: 225 at 1 mg, 3600 at 4 mg.
-    CHECK(a->samples_per_face > 180);
-    CHECK(a->samples_per_face < 280);
-    CHECK(b->samples_per_face > 2900);
-    CHECK(b->samples_per_face < 4400);
+    // N = (3 sigma / 0.2 mg)^2 with LNOISE on (sigma x 99/126): 139 at 1 mg, 2222 at 4 mg.
+    CHECK(a->samples_per_face > 110);
+    CHECK(a->samples_per_face < 170);
+    CHECK(b->samples_per_face > 1800);
+    CHECK(b->samples_per_face < 2700);
     CHECK(max_abs_mg(noisy.device.true_offset_g()) <= 1.25);
 }
 
@@ -374,4 +374,19 @@ TEST_CASE("operator mode verifies once the board lies on a face again", "[proced
     CHECK(record->faces.back().face == "-X (verify)");
     CHECK(max_abs_mg(*record->residual_g) <= 1.25);
     CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+}
+
+TEST_CASE("LNOISE is used while measuring and put back after", "[procedures][settings]") {
+    Bench bench(14, 24);
+    // The user's 8 g: LNOISE must be off again before the scale goes back.
+    REQUIRE(bench.device.set_scale((*bench.device.scale_available())[2]).ok());
+    bool seen_low_noise = false;
+    bench.device.on_sample = [&](std::size_t, FakeDevice::Physics&) {
+        seen_low_noise = seen_low_noise || *bench.device.low_noise();
+    };
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK(seen_low_noise);
+    CHECK_FALSE(*bench.device.low_noise());
+    CHECK(*bench.device.scale() == (*bench.device.scale_available())[2]);
 }

@@ -190,6 +190,13 @@ class Session {
                 }
             }
         }
+        if (device.has_low_noise()) {
+            // LNOISE lowers the noise density (99 against 126 ug/sqrt(Hz), typical) and
+            // is valid at the 2 g the procedure measures in.
+            if (auto r = device.set_low_noise(true); !r) {
+                return r;
+            }
+        }
         auto rate = device.sampling_frequency();
         if (!rate) {
             return rate.error();

@@ -24,7 +24,15 @@ Result<SettingsGuard> SettingsGuard::capture(AccelDevice& device) {
         }
         oversampling = *ratio;
     }
-    return SettingsGuard(device, *scale, *odr, oversampling);
+    std::optional<bool> low_noise;
+    if (device.has_low_noise()) {
+        auto enabled = device.low_noise();
+        if (!enabled) {
+            return enabled.error();
+        }
+        low_noise = *enabled;
+    }
+    return SettingsGuard(device, *scale, *odr, oversampling, low_noise);
 }
 
 SettingsGuard::SettingsGuard(SettingsGuard&& other) noexcept
@@ -32,6 +40,7 @@ SettingsGuard::SettingsGuard(SettingsGuard&& other) noexcept
       scale_(other.scale_),
       odr_(other.odr_),
       oversampling_(other.oversampling_),
+      low_noise_(other.low_noise_),
       restored_(other.restored_) {
     other.restored_ = true;
 }
@@ -48,7 +57,7 @@ Result<void> SettingsGuard::restore() {
     // Each setting is retried until it sticks or the patience runs out, like the
     // calibbias: a fault that ended the procedure may still be on the bus.
     const auto deadline = std::chrono::steady_clock::now() + CalibbiasGuard::rollback_patience;
-    std::array<bool, 3> done{false, false, !oversampling_.has_value()};
+    std::array<bool, 4> done{false, false, !oversampling_.has_value(), !low_noise_.has_value()};
     std::optional<Error> last;
     while (true) {
         auto attempt = [&](bool& flag, Result<void> r) {
@@ -57,6 +66,11 @@ Result<void> SettingsGuard::restore() {
                 last = r.error();
             }
         };
+        // LNOISE first: the procedure left the part at 2 g, where either LNOISE state is
+        // valid, and the user's 8 g needs it off before the scale changes.
+        if (!done[3]) {
+            attempt(done[3], device_->set_low_noise(*low_noise_));
+        }
         if (!done[0]) {
             attempt(done[0], device_->set_scale(scale_));
         }
@@ -66,7 +80,7 @@ Result<void> SettingsGuard::restore() {
         if (!done[2]) {
             attempt(done[2], device_->set_oversampling_ratio(*oversampling_));
         }
-        if (done[0] && done[1] && done[2]) {
+        if (done[0] && done[1] && done[2] && done[3]) {
             return success();
         }
         if (std::chrono::steady_clock::now() >= deadline) {

@@ -21,13 +21,19 @@ class SettingsGuard {
     Result<void> restore();
 
   private:
-    SettingsGuard(AccelDevice& device, double scale, double odr, std::optional<int> oversampling)
-        : device_(&device), scale_(scale), odr_(odr), oversampling_(oversampling) {}
+    SettingsGuard(AccelDevice& device, double scale, double odr, std::optional<int> oversampling,
+                  std::optional<bool> low_noise)
+        : device_(&device),
+          scale_(scale),
+          odr_(odr),
+          oversampling_(oversampling),
+          low_noise_(low_noise) {}
 
     AccelDevice* device_;
     double scale_;
     double odr_;
     std::optional<int> oversampling_;
+    std::optional<bool> low_noise_;
     bool restored_ = false;
 };
 

@@ -40,6 +40,12 @@ class AccelDevice {
     virtual Result<std::vector<int>> oversampling_ratio_available() = 0;
     virtual Result<void> set_oversampling_ratio(int ratio) = 0;
 
+    // The part's LNOISE mode, where the driver exposes it (this project's driver does,
+    // as in_accel_low_noise_en; mainline does not).
+    virtual bool has_low_noise() = 0;
+    virtual Result<bool> low_noise() = 0;
+    virtual Result<void> set_low_noise(bool enabled) = 0;
+
     // OFF register values, -128..127 LSB of 1/512 g.
     virtual Result<Triple> calibbias() = 0;
     virtual Result<void> set_calibbias(Axis axis, int lsb) = 0;

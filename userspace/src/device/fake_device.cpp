@@ -24,6 +24,9 @@ FakeDevice::FakeDevice(int bits, unsigned seed) : bits_(bits), rng_(seed) {
 Result<void> FakeDevice::set_scale(double scale) {
     for (std::size_t i = 0; i < scales_.size(); ++i) {
         if (std::fabs(scales_[i] - scale) < 1e-9) {
+            if (low_noise_ && i == 2) {
+                return make_error(ErrorKind::device, "8 g is not available with low noise");
+            }
             range_index_ = i;
             return success();
         }
@@ -46,6 +49,15 @@ Result<std::vector<int>> FakeDevice::oversampling_ratio_available() {
 
 Result<void> FakeDevice::set_oversampling_ratio(int ratio) {
     oversampling_ = ratio;
+    return success();
+}
+
+Result<void> FakeDevice::set_low_noise(bool enabled) {
+    // The part limits LNOISE to 4 g and below.
+    if (enabled && range_index_ == 2) {
+        return make_error(ErrorKind::device, "low noise is not available at 8 g");
+    }
+    low_noise_ = enabled;
     return success();
 }
 
@@ -77,7 +89,9 @@ Triple FakeDevice::next_sample() {
     if (on_sample) {
         on_sample(samples_taken_, physics);
     }
-    std::normal_distribution<double> noise(0.0, physics.noise_g);
+    // LNOISE: 99 against 126 ug/sqrt(Hz), the facts' typical densities.
+    std::normal_distribution<double> noise(0.0,
+                                           physics.noise_g * (low_noise_ ? 99.0 / 126.0 : 1.0));
     const double wobble = physics.vibration_g * std::sin(static_cast<double>(samples_taken_) * 2.0 *
                                                          3.14159265358979 / 8.0);
     ++samples_taken_;

@@ -43,6 +43,9 @@ class FakeDevice : public AccelDevice {
     Result<int> oversampling_ratio() override { return oversampling_; }
     Result<std::vector<int>> oversampling_ratio_available() override;
     Result<void> set_oversampling_ratio(int ratio) override;
+    bool has_low_noise() override { return true; }
+    Result<bool> low_noise() override { return low_noise_; }
+    Result<void> set_low_noise(bool enabled) override;
     Result<Triple> calibbias() override { return off_; }
     Result<void> set_calibbias(Axis axis, int lsb) override;
     Result<Triple> raw() override;
@@ -63,6 +66,7 @@ class FakeDevice : public AccelDevice {
     std::size_t range_index_ = 0;
     double odr_ = 50.0;
     int oversampling_ = 4;
+    bool low_noise_ = false;
     Triple off_{};
     std::size_t samples_taken_ = 0;
     std::mt19937 rng_;

@@ -128,6 +128,29 @@ class IioAccelDevice : public AccelDevice {
         return write_listed("oversampling_ratio", ratio);
     }
 
+    bool has_low_noise() override { return find_attr("low_noise_en").has_value(); }
+    Result<bool> low_noise() override {
+        auto value = read_number("low_noise_en");
+        if (!value) {
+            return value.error();
+        }
+        return *value != 0.0;
+    }
+    Result<void> set_low_noise(bool enabled) override {
+        const std::optional<AttrRef> attr = find_attr("low_noise_en");
+        if (!attr) {
+            return make_error(ErrorKind::device, "no attribute low_noise_en");
+        }
+        const char* text = enabled ? "1" : "0";
+        const ssize_t rc = attr->channel
+                               ? iio_channel_attr_write(attr->channel, attr->name.c_str(), text)
+                               : iio_device_attr_write(device_, attr->name.c_str(), text);
+        if (rc < 0) {
+            return device_error(fmt::format("writing low_noise_en = {}", text), rc);
+        }
+        return success();
+    }
+
     Result<Triple> calibbias() override { return read_channels("calibbias"); }
     Result<void> set_calibbias(Axis axis, int lsb) override {
         const int rc = iio_channel_attr_write_longlong(channels_[index(axis)], "calibbias", lsb);
