@@ -587,6 +587,30 @@ static int mma845x_update_one(struct mma845x_data *data, unsigned int reg,
 }
 
 /*
+ * For the paths that stop something (trigger, FIFO): the IIO core cannot undo
+ * its side when they fail, so the new state goes into the cache whatever the
+ * bus says, and the next access replays it into the part.
+ */
+static void mma845x_force_config(struct mma845x_data *data,
+				 const struct mma845x_reg_update *updates, unsigned int count)
+{
+	unsigned int i, val;
+	int ret;
+
+	ret = mma845x_update_config(data, updates, count);
+	if (!ret)
+		return;
+	dev_warn_ratelimited(data->dev, "stop failed (%d): replaying it on the next access\n", ret);
+	for (i = 0; i < count; i++) {
+		if (regmap_read(data->regmap, updates[i].reg, &val))
+			continue;
+		val = (val & ~updates[i].mask) | (updates[i].val & updates[i].mask);
+		mma845x_cache_write(data, updates[i].reg, val);
+	}
+	data->resync_needed = true;
+}
+
+/*
  * One burst from STATUS through OUT_Z_LSB per attempt: in the common case a
  * raw read is a single bus transfer. Caller holds data->lock.
  */
@@ -1368,6 +1392,9 @@ static int mma845x_fifo_drain(struct iio_dev *indio_dev, unsigned int max)
 		/* A batch that waited on a delayed interrupt says nothing about the clock. */
 		if (measured > nominal - nominal / 4 && measured < nominal + nominal / 4)
 			period = measured;
+		/* A burst after a stall must still start after the last batch ended. */
+		if (now - (s64)(count - 1) * period <= data->fifo_last_ts)
+			period = measured;
 	}
 	for (i = 0; i < count; i++) {
 		memcpy(data->scan.axes, &data->fifo_buf[i * MMA845X_SAMPLE_BYTES],
@@ -1453,9 +1480,9 @@ static int mma845x_buffer_predisable(struct iio_dev *indio_dev)
 		dev_warn_ratelimited(data->dev, "FIFO read at disable failed: %d\n", ret);
 	/* Stop draining first: after a bus error the cache, and a resync, still end it. */
 	data->fifo_on = false;
-	ret = mma845x_update_config(data, updates, ARRAY_SIZE(updates));
+	mma845x_force_config(data, updates, ARRAY_SIZE(updates));
 	mutex_unlock(&data->lock);
-	return ret;
+	return 0;
 }
 
 static int mma845x_buffer_postdisable(struct iio_dev *indio_dev)
@@ -1564,6 +1591,9 @@ static int mma845x_drdy_set_state(struct iio_trigger *trig, bool state)
 {
 	struct iio_dev *indio_dev = iio_trigger_get_drvdata(trig);
 	struct mma845x_data *data = iio_priv(indio_dev);
+	const struct mma845x_reg_update enable = {
+		MMA845X_CTRL_REG4, MMA845X_INT_DRDY, MMA845X_INT_DRDY };
+	const struct mma845x_reg_update disable = { MMA845X_CTRL_REG4, MMA845X_INT_DRDY, 0 };
 	u8 stale[MMA845X_SAMPLE_BYTES];
 	int ret;
 
@@ -1579,10 +1609,13 @@ static int mma845x_drdy_set_state(struct iio_trigger *trig, bool state)
 			return ret;
 		}
 		data->drdy_on = true;
+		ret = mma845x_update_config(data, &enable, 1);
+		data->drdy_on = !ret;
+	} else {
+		data->drdy_on = false;
+		mma845x_force_config(data, &disable, 1);
+		ret = 0;
 	}
-	ret = mma845x_update_one(data, MMA845X_CTRL_REG4, MMA845X_INT_DRDY,
-				 state ? MMA845X_INT_DRDY : 0);
-	data->drdy_on = state && !ret;
 	mutex_unlock(&data->lock);
 	return ret;
 }
