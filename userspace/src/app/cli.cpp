@@ -107,10 +107,69 @@ class TerminalFeedback : public Feedback {
     bool in_progress_ = false;
 };
 
+// Where results go: a table or JSON on stdout, errors on stderr, and --log lines.
+class Reporter {
+  public:
+    explicit Reporter(const GlobalOptions& global) : global_(global) {}
+
+    int record(const CalibrationRecord& record) const {
+        const nlohmann::json doc = to_json(record);
+        if (global_.json) {
+            std::cout << doc.dump(2) << std::endl;
+        } else {
+            std::cout << render_table(record);
+        }
+        append_log(doc);
+        return record.pass ? exit_pass : exit_limits_failed;
+    }
+
+    // A register write outside a procedure (reset, restore): `text` for the tty.
+    int action(const nlohmann::json& doc, const std::string& text) const {
+        if (global_.json) {
+            std::cout << doc.dump(2) << std::endl;
+        } else {
+            std::cout << text;
+        }
+        append_log(doc);
+        return exit_pass;
+    }
+
+    int error(const Error& error, const std::string& device_key) const {
+        const int code = exit_code_for(error);
+        std::cerr << "iio-accel-cal: " << error.message << std::endl;
+        nlohmann::json doc{{"pass", false},
+                           {"error", error.message},
+                           {"exit_code", code},
+                           {"serial", global_.serial},
+                           {"device", device_key},
+                           {"tool_version", IIO_ACCEL_CAL_VERSION},
+                           {"timestamp", utc_timestamp()}};
+        if (global_.json) {
+            std::cout << doc.dump(2) << std::endl;
+        }
+        append_log(doc);
+        return code;
+    }
+
+  private:
+    void append_log(const nlohmann::json& doc) const {
+        if (global_.log_file.empty()) {
+            return;
+        }
+        std::ofstream log(global_.log_file, std::ios::app);
+        log << doc.dump() << "\n";
+        if (!log) {
+            std::cerr << "iio-accel-cal: cannot append to " << global_.log_file << std::endl;
+        }
+    }
+
+    const GlobalOptions& global_;
+};
+
 class Command {
   public:
     Command(const GlobalOptions& global, const CancelToken& cancel)
-        : global_(global), cancel_(cancel), store_(global.store_dir) {}
+        : global_(global), cancel_(cancel), reporter_(global), store_(global.store_dir) {}
 
     int run(const std::string& name, const CommandOptions& options) {
         auto limits = load_limits();
@@ -278,44 +337,8 @@ class Command {
         return emit(*record);
     }
 
-    int emit(const CalibrationRecord& record) {
-        const nlohmann::json doc = to_json(record);
-        if (global_.json) {
-            std::cout << doc.dump(2) << std::endl;
-        } else {
-            std::cout << render_table(record);
-        }
-        append_log(doc);
-        return record.pass ? exit_pass : exit_limits_failed;
-    }
-
-    int report_error(const Error& error) {
-        const int code = exit_code_for(error);
-        std::cerr << "iio-accel-cal: " << error.message << std::endl;
-        nlohmann::json doc{{"pass", false},
-                           {"error", error.message},
-                           {"exit_code", code},
-                           {"serial", global_.serial},
-                           {"device", info_.store_key},
-                           {"tool_version", IIO_ACCEL_CAL_VERSION},
-                           {"timestamp", utc_timestamp()}};
-        if (global_.json) {
-            std::cout << doc.dump(2) << std::endl;
-        }
-        append_log(doc);
-        return code;
-    }
-
-    void append_log(const nlohmann::json& doc) {
-        if (global_.log_file.empty()) {
-            return;
-        }
-        std::ofstream log(global_.log_file, std::ios::app);
-        log << doc.dump() << "\n";
-        if (!log) {
-            std::cerr << "iio-accel-cal: cannot append to " << global_.log_file << std::endl;
-        }
-    }
+    int emit(const CalibrationRecord& record) { return reporter_.record(record); }
+    int report_error(const Error& error) { return reporter_.error(error, info_.store_key); }
 
     int list() {
         auto context = open_iio_context(global_.uri);
@@ -463,15 +486,9 @@ class Command {
                            {"as_found_lsb", {(*before)[0], (*before)[1], (*before)[2]}},
                            {"as_left_lsb", {lsb[0], lsb[1], lsb[2]}},
                            {"pass", true}};
-        if (global_.json) {
-            std::cout << doc.dump(2) << std::endl;
-        } else {
-            std::cout << fmt::format("{}: calibbias X {} Y {} Z {} LSB (was {} {} {})\n", what,
-                                     lsb[0], lsb[1], lsb[2], (*before)[0], (*before)[1],
-                                     (*before)[2]);
-        }
-        append_log(doc);
-        return exit_pass;
+        return reporter_.action(
+            doc, fmt::format("{}: calibbias X {} Y {} Z {} LSB (was {} {} {})\n", what, lsb[0],
+                             lsb[1], lsb[2], (*before)[0], (*before)[1], (*before)[2]));
     }
 
     int restore() {
@@ -489,6 +506,7 @@ class Command {
 
     const GlobalOptions& global_;
     const CancelToken& cancel_;
+    Reporter reporter_;
     CalibrationStore store_;
     Limits limits_;
     AccelDevice* device_ = nullptr;
