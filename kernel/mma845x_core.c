@@ -244,6 +244,8 @@ struct mma845x_data {
 	unsigned long events_on;
 	s64 irq_ts;
 	s64 fifo_last_ts;
+	/* When a raw read last found a new sample. */
+	u64 last_sample_ns;
 	int os_avail[4];
 	int hpf_avail[8];
 	struct {
@@ -616,8 +618,9 @@ static void mma845x_force_config(struct mma845x_data *data,
  */
 static int mma845x_read_sample(struct mma845x_data *data, __be16 axes[3])
 {
+	unsigned int dr, period_us, waited_us = 0, timeout_us, sleep_us;
 	u8 buf[1 + MMA845X_SAMPLE_BYTES];
-	unsigned int dr, period_us, waited_us = 0, timeout_us;
+	u64 since_us;
 	int ret;
 
 	ret = mma845x_field(data, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_DR, &dr);
@@ -627,6 +630,16 @@ static int mma845x_read_sample(struct mma845x_data *data, __be16 axes[3])
 	/* The first sample after standby takes two periods plus the turn-on time. */
 	timeout_us = 3 * period_us + 20000;
 
+	/*
+	 * A read right after the previous one would find that sample already
+	 * taken: sleep until the next is due instead of polling towards it.
+	 */
+	since_us = div_u64(ktime_get_ns() - data->last_sample_ns, NSEC_PER_USEC);
+	if (since_us < period_us) {
+		sleep_us = period_us - since_us + period_us / 8;
+		usleep_range(sleep_us, sleep_us + 100);
+	}
+
 	for (;;) {
 		ret = regmap_bulk_read(data->regmap, MMA845X_STATUS, buf, sizeof(buf));
 		if (ret)
@@ -635,9 +648,11 @@ static int mma845x_read_sample(struct mma845x_data *data, __be16 axes[3])
 			break;
 		if (waited_us >= timeout_us)
 			return -ENODATA;
-		usleep_range(period_us / 4, period_us / 4 + 100);
-		waited_us += period_us / 4;
+		sleep_us = period_us / 4;
+		usleep_range(sleep_us, sleep_us + 100);
+		waited_us += sleep_us;
 	}
+	data->last_sample_ns = ktime_get_ns();
 	memcpy(axes, &buf[1], MMA845X_SAMPLE_BYTES);
 	return 0;
 }

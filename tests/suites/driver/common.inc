@@ -27,9 +27,11 @@ drv_down() {
 	sim_unload
 }
 
-# attr NAME: one attribute of DEV.
+# attr NAME: one attribute of DEV. The shell's own read makes one attempt: busybox
+# cat falls back from sendfile to read on an error and so reads twice.
 attr() {
-	cat "$DEV/$1"
+	read -r _v <"$DEV/$1" || return 1
+	printf '%s\n' "$_v"
 }
 
 # put NAME VALUE: writes an attribute; the exit status is the write's.
@@ -54,25 +56,41 @@ sim_reg_s8() {
 	echo "$_v"
 }
 
-# enable_scan: all three axes and the timestamp in the scan.
+# enable_scan: all three axes and the timestamp in the scan, and a buffer that holds
+# 20 s at 800 Hz (the default holds two scans).
 enable_scan() {
 	for _e in in_accel_x_en in_accel_y_en in_accel_z_en in_timestamp_en; do
 		echo 1 >"$DEV/scan_elements/$_e" || return 1
 	done
+	echo 16384 >"$DEV/buffer/length"
+}
+
+# counter NAME: a model counter of part 0 with shell builtins only, so that no
+# process start (tens of ms under TCG) widens a measured window.
+counter() {
+	while read -r _n _v; do
+		[ "$_n" = "$1" ] && { echo "$_v"; return 0; }
+	done <"$BENCH_SIM_DEBUGFS/0/counters"
+	return 1
 }
 
 # capture SECONDS FILE: runs the buffer for SECONDS, then saves every scan it holds
 # to FILE in one read (the buffer must be long enough for the whole run).
-# CAP_GENERATED: samples the model made meanwhile, CAP_OVERWRITTEN: the model's FIFO losses.
+# CAP_GENERATED: samples the model made meanwhile, CAP_OVERWRITTEN: the model's FIFO
+# losses, CAP_OVERRUNS: the losses the driver reported.
 capture() {
 	rm -f "$2"
-	_g0=$(sim_counter 0 samples_generated)
-	_o0=$(sim_counter 0 samples_overwritten)
+	read -r _r0 <"$DEV/buffer/overruns"
+	_o0=$(counter samples_overwritten)
+	_g0=$(counter samples_generated)
 	echo 1 >"$DEV/buffer/enable" || return 1
 	sleep "$1"
 	echo 0 >"$DEV/buffer/enable" || return 1
-	CAP_GENERATED=$(($(sim_counter 0 samples_generated) - _g0))
-	CAP_OVERWRITTEN=$(($(sim_counter 0 samples_overwritten) - _o0))
+	_g1=$(counter samples_generated)
+	CAP_GENERATED=$((_g1 - _g0))
+	CAP_OVERWRITTEN=$(($(counter samples_overwritten) - _o0))
+	read -r _r1 <"$DEV/buffer/overruns"
+	CAP_OVERRUNS=$((_r1 - _r0))
 	_avail=$(cat "$DEV/buffer/data_available") || return 1
 	[ "$_avail" -gt 0 ] || return 1
 	dd if="/dev/$(basename "$DEV")" of="$2" bs=$((_avail * 16)) count=1 2>/dev/null
@@ -100,7 +118,7 @@ scan_stats() {
 
 # wake: a raw read resumes the part, which replays the configuration into it.
 wake() {
-	cat "$DEV/in_accel_x_raw" >/dev/null
+	attr in_accel_x_raw >/dev/null
 }
 
 # cfg_regs: the model's configuration registers (everything but data and status),
@@ -108,7 +126,7 @@ wake() {
 cfg_regs() {
 	wake || return 1
 	sim_get 0 regs | awk '{ r = $1; sub(":", "", r) }
-		r != "0x00" && r !~ /^0x0[1-6bc]$/ && r != "0x10" { printf "%s%s ", r, $2 }'
+		r != "0x00" && r !~ /^0x0[1-6bc]$/ && r != "0x10" { printf "%s=%s ", r, $2 }'
 	echo
 }
 

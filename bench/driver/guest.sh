@@ -1,0 +1,101 @@
+# Guest half of bench/driver/run: this driver and Debian's mma8452 on the same
+# simulated MMA8451Q, 800 Hz buffered capture and sysfs raw reads, one
+# "# result" line per configuration, counted by the chip model.
+. /bench/tests/lib/bench.sh
+. /bench/tests/lib/accel.sh
+
+SECONDS_RUN=${SECONDS_RUN:-10}
+RAW_READS=${RAW_READS:-200}
+
+cnt() {
+	while read -r _n _v; do
+		[ "$_n" = "$1" ] && { echo "$_v"; return 0; }
+	done <"$BENCH_SIM_DEBUGFS/0/counters"
+	echo 0
+}
+
+snapshot() { # PREFIX: stores the counters the benchmark needs in PREFIX_*
+	for _c in transfers bytes_read bytes_written irqs_int1 irqs_int2 samples_generated samples_overwritten; do
+		eval "${1}_$_c=$(cnt $_c)"
+	done
+}
+
+delta() { # NAME: after minus before
+	eval "echo \$((a_$1 - b_$1))"
+}
+
+# bench_capture DRIVER MODE: one 10 s capture at 800 Hz on DEV.
+bench_capture() {
+	for e in in_accel_x_en in_accel_y_en in_accel_z_en in_timestamp_en; do
+		echo 1 >"$DEV/scan_elements/$e"
+	done
+	echo 16384 >"$DEV/buffer/length"
+	echo 800 >"$DEV/in_accel_sampling_frequency"
+	case $2 in
+	fifo)
+		echo >"$DEV/trigger/current_trigger"
+		echo 16 >"$DEV/buffer/watermark"
+		;;
+	*)
+		echo "$TRIG" >"$DEV/trigger/current_trigger"
+		echo 1 >"$DEV/buffer/watermark"
+		;;
+	esac
+	cat "$DEV/in_accel_x_raw" >/dev/null
+	snapshot b
+	if ! echo 1 >"$DEV/buffer/enable"; then
+		echo "# result driver=$1 mode=$2 rc=1"
+		return
+	fi
+	sleep "$SECONDS_RUN"
+	echo 0 >"$DEV/buffer/enable"
+	snapshot a
+	got=$(cat "$DEV/buffer/data_available")
+	dd if="/dev/$(basename "$DEV")" of=/dev/null bs=$((got * 16 + 16)) count=1 2>/dev/null
+	echo "# result driver=$1 mode=$2 samples=$got generated=$(delta samples_generated)" \
+		"overwritten=$(delta samples_overwritten) irqs=$(($(delta irqs_int1) + $(delta irqs_int2)))" \
+		"transfers=$(delta transfers) bytes=$(($(delta bytes_read) + $(delta bytes_written))) rc=0"
+}
+
+# bench_raw DRIVER: RAW_READS reads of in_accel_x_raw, one after the other.
+bench_raw() {
+	echo 100 >"$DEV/in_accel_sampling_frequency"
+	cat "$DEV/in_accel_x_raw" >/dev/null
+	snapshot b
+	i=0
+	while [ $i -lt "$RAW_READS" ]; do
+		read -r _v <"$DEV/in_accel_x_raw" || break
+		i=$((i + 1))
+	done
+	snapshot a
+	echo "# result driver=$1 mode=raw reads=$i transfers=$(delta transfers)" \
+		"bytes=$(($(delta bytes_read) + $(delta bytes_written))) rc=$([ $i = "$RAW_READS" ] && echo 0 || echo 1)"
+}
+
+# Mainline needs the board the mainline suite gives it (tests/lib/accel.sh): supplies
+# held on, runtime PM off, probe retried past its reset race.
+for driver in ours mainline; do
+	if [ $driver = ours ]; then
+		sim_load parts=8451 || exit 1
+		modprobe mma845x_i2c || { not_ok "ours: load" "modprobe failed"; sim_unload; continue; }
+		wait_for 5 iio_dev_by_name mma8451 || { not_ok "ours: device" "no mma8451"; continue; }
+		DEV=$(iio_dev_by_name mma8451)
+	else
+		mainline_attach 8451 || continue
+		DEV=$MAINLINE_DEV
+	fi
+	TRIG=mma8451-dev${DEV##*iio:device}
+	ok "$driver: bound, trigger $TRIG"
+	bench_capture $driver trigger
+	[ $driver = ours ] && bench_capture $driver fifo
+	bench_raw $driver
+	if [ $driver = ours ]; then
+		modprobe -r mma845x_i2c
+		modprobe -r mma845x_core
+		sim_unload
+	else
+		mainline_detach
+	fi
+done
+dmesg_clean "dmesg clean after both drivers"
+bench_end

@@ -1,0 +1,77 @@
+# Buffered capture at 800 Hz for 10 s, through the data-ready trigger and through
+# the 8451Q FIFO: the samples arrive with the right values and times, and every
+# sample the model made is either in the buffer or reported lost.
+. /bench/tests/lib/bench.sh
+. /bench/tests/suites/driver/common.inc
+
+SECONDS_RUN=10
+
+# check_capture MODE FILE SHIFT COUNTS_PER_G: the model ran noise-free and flat.
+check_capture() {
+	stats=$(scan_stats "$2" "$3")
+	set -- "$1" $stats "$4"
+	mode=$1 n=$2
+	if [ $# -ne 12 ]; then
+		not_ok "$mode: the capture parses" "stats: '$stats'"
+		return 1
+	fi
+	lost=$((CAP_GENERATED - n))
+	log "$mode: $n scans of $CAP_GENERATED generated ($lost missing, model overwrote $CAP_OVERWRITTEN), overruns reported $CAP_OVERRUNS; stats: $*"
+	check_range "$mode: about 8000 samples made in 10 s" 7600 8800 "$CAP_GENERATED"
+	check_range "$mode: no more scans than samples" 1 "$CAP_GENERATED" "$n"
+	check_eq "$mode: x is 0 in every scan" "0 0" "$3 $4"
+	check_eq "$mode: y is 0 in every scan" "0 0" "$5 $6"
+	check_eq "$mode: z is 1 g in every scan" "${12} ${12}" "$7 $8"
+	if [ "$lost" -gt 40 ]; then
+		check_range "$mode: mean spacing is a multiple of 1250 us or more" 1225 100000 "$9"
+	else
+		check_near "$mode: mean sample spacing is 1250 us" 1250 "$9" 25
+	fi
+	check_range "$mode: timestamps increase" 0.001 100000 "${10}"
+	# The model keeps making samples around the enable and disable: 40 of slack.
+	if [ "$lost" -gt 40 ] || [ "$CAP_OVERWRITTEN" -gt 0 ]; then
+		check_range "$mode: the samples lost were reported" 1 1000000 "$CAP_OVERRUNS"
+	fi
+	# each overrun stands for one sample lost at least
+	check_range "$mode: no more overruns reported than samples lost" 0 \
+		$((lost > 0 ? lost + CAP_OVERWRITTEN : CAP_OVERWRITTEN)) "$CAP_OVERRUNS"
+}
+
+drv_up mma8451 parts=8451 || exit 1
+sim_set 0 noise_ug_rthz 0 0
+check "800 Hz accepted" put in_accel_sampling_frequency 800
+check "scan: x y z timestamp" enable_scan
+check "timestamps on the monotonic clock" put current_timestamp_clock monotonic
+check_eq "data-ready trigger is the default" mma8451-dev0 "$(cat "$DEV/trigger/current_trigger")"
+
+sim_set 0 reset_counters 1
+check "triggered capture runs" capture $SECONDS_RUN /tmp/trig.bin
+check_capture triggered /tmp/trig.bin 2 4096
+# One interrupt per sample under TCG on a shared host misses some: they must be
+# reported (above), and bounded.
+check_range "triggered: at least 3/4 of the samples arrived" $((CAP_GENERATED * 3 / 4)) "$CAP_GENERATED" "$n"
+log "triggered: $(sim_counter 0 irqs_int1) interrupts, $(sim_counter 0 transfers) transfers"
+
+check "no trigger selects the FIFO" sh -c "echo > $DEV/trigger/current_trigger"
+check "watermark 16" sh -c "echo 16 > $DEV/buffer/watermark"
+check_eq "hwfifo off before enable" 0 "$(cat "$DEV/buffer/hwfifo_enabled")"
+check "FIFO capture starts" sh -c "echo 1 > $DEV/buffer/enable"
+check_eq "hwfifo_enabled while running" 1 "$(cat "$DEV/buffer/hwfifo_enabled")"
+check_eq "hwfifo_watermark follows the buffer watermark" 16 "$(cat "$DEV/buffer/hwfifo_watermark")"
+echo 0 >"$DEV/buffer/enable"
+dd if="/dev/$(basename "$DEV")" of=/dev/null bs=$(($(cat "$DEV/buffer/data_available") * 16 + 16)) count=1 2>/dev/null
+sim_set 0 reset_counters 1
+check "FIFO capture runs" capture $SECONDS_RUN /tmp/fifo.bin
+check_capture fifo /tmp/fifo.bin 2 4096
+check_range "fifo: every sample is in the buffer or overwritten in the part" \
+	$((CAP_GENERATED - CAP_OVERWRITTEN - 40)) "$CAP_GENERATED" "$n"
+if [ "$CAP_OVERWRITTEN" -gt 0 ]; then
+	check_range "fifo: each overflow was reported" 1 1000000 "$CAP_OVERRUNS"
+fi
+irqs=$(sim_counter 0 irqs_int1)
+log "fifo: $irqs interrupts, $(sim_counter 0 transfers) transfers for $CAP_GENERATED samples"
+check_range "fifo: at most one interrupt per 15 samples" 1 $((CAP_GENERATED / 15)) "$irqs"
+check_eq "no write while active" 0 "$(violations)"
+drv_down
+dmesg_clean "dmesg clean"
+bench_end

@@ -1,0 +1,52 @@
+# 50 unbind/bind cycles while the buffer captures (data-ready and FIFO in turn),
+# module removal during capture, and buffer disable during capture.
+. /bench/tests/lib/bench.sh
+. /bench/tests/suites/driver/common.inc
+
+D=/sys/bus/i2c/drivers/mma845x
+drv_up mma8451 parts=8451 || exit 1
+client=$(sim_info 0 client)
+sim_set 0 noise_ug_rthz 0 0
+
+good=0
+i=0
+while [ $i -lt 50 ]; do
+	DEV=$(iio_dev_by_name mma8451) || break
+	enable_scan || break
+	[ $((i % 2)) = 1 ] && echo >"$DEV/trigger/current_trigger"
+	echo 800 >"$DEV/in_accel_sampling_frequency"
+	echo 1 >"$DEV/buffer/enable" || break
+	sleep 0.05
+	echo "$client" >"$D/unbind" || break
+	echo "$client" >"$D/bind" || break
+	wait_for 5 iio_dev_by_name mma8451 || break
+	good=$((good + 1))
+	i=$((i + 1))
+done
+check_eq "50 unbind/bind cycles during capture" 50 $good
+DEV=$(iio_dev_by_name mma8451)
+check_eq "the device works after them" 4096 "$(attr in_accel_z_raw)"
+
+enable_scan
+echo 1 >"$DEV/buffer/enable"
+sleep 0.1
+if modprobe -r mma845x_i2c 2>/dev/null; then
+	ok "module removal during capture went through"
+	check_fail "the device is gone" iio_dev_by_name mma8451
+	modprobe mma845x_i2c
+	wait_for 5 iio_dev_by_name mma8451
+	DEV=$(iio_dev_by_name mma8451)
+	enable_scan
+else
+	ok "module removal during capture refused while the buffer holds it"
+	echo 0 >"$DEV/buffer/enable"
+fi
+check "buffer enable again" sh -c "echo 1 > $DEV/buffer/enable"
+sleep 0.2
+check "buffer disable during capture" sh -c "echo 0 > $DEV/buffer/enable"
+check_range "the capture holds samples" 1 100000 "$(cat "$DEV/buffer/data_available")"
+check_eq "no write while active" 0 "$(violations)"
+drv_down
+check "all unloaded" sh -c '! grep -q "^mma845x_core " /proc/modules'
+dmesg_clean "dmesg clean"
+bench_end
