@@ -2038,8 +2038,14 @@ out:
 	return ret;
 }
 
-EXPORT_NS_GPL_RUNTIME_DEV_PM_OPS(mma845x_pm_ops, mma845x_runtime_suspend,
-				 mma845x_runtime_resume, NULL, IIO_MMA845X);
+/*
+ * Spelt out: before 6.3 the EXPORT_*_RUNTIME_DEV_PM_OPS() helpers leave out the
+ * system sleep callbacks. System sleep goes through the runtime callbacks.
+ */
+EXPORT_NS_GPL_DEV_PM_OPS(mma845x_pm_ops, IIO_MMA845X) = {
+	SYSTEM_SLEEP_PM_OPS(pm_runtime_force_suspend, pm_runtime_force_resume)
+	RUNTIME_PM_OPS(mma845x_runtime_suspend, mma845x_runtime_resume, NULL)
+};
 
 /* Probe */
 
