@@ -80,11 +80,21 @@ b=$(field 3 $(fresh $A 14))
 d=$(field 3 $(fresh $A 14))
 check "vibration makes Z move" test "$a" != "$b" -o "$b" != "$d"
 wr $A 0x2a 0x01
-(while :; do burst $A 0x00 7 >/dev/null 2>&1 || break; done) &
+# The reader stops at a flag, not by a signal: killing the loop's shell left
+# its i2ctransfer child running with /dev/i2c-N open, and that open file holds
+# a reference on the model's adapter, so rmmod raced it and got EAGAIN.  An
+# rmmod with an i2c-dev file open is refused by design; what this proves is
+# that the model unloads cleanly right after traffic, still converting.
+stop=/tmp/70-faults.stop
+rm -f "$stop"
+sim_set 0 reset_counters 1
+(while [ ! -e "$stop" ]; do burst $A 0x00 7 >/dev/null 2>&1 || break; done) &
 reader=$!
 sleep 0.5
-kill $reader 2>/dev/null
-wait $reader 2>/dev/null
+touch "$stop"
+wait $reader
+rm -f "$stop"
+check "the reader burst-read the part while it converted" test "$(c transfers)" -gt 0
 check "rmmod while active at 800 Hz" sim_unload
 dmesg_clean "no kernel warnings"
 bench_end
