@@ -112,27 +112,50 @@ check_eq "seed 42 twice: the same 32 samples" "$run1" "$run2"
 check "seed 43 gives other samples" test "$run1" != "$run3"
 check_eq "seed reads back" 43 "$(sim_get 0 seed)"
 
-# noise: variance of X and Y over four FIFO fills (256 values: the estimate's
-# own spread is sqrt(2/256) = 9 %, so 35 % is a 4-sigma bound), against
-# (density^2 * 800 / OSR) in counts^2 at 2 g (4096 counts/g), plus 1/12 for
-# the quantization.
+# noise: sample variance of X and Y (the model's noise is independent per axis
+# and per conversion, mean 0 at +Z) against (density^2 * 800 / OSR) counts^2 at
+# 2 g (4096 counts/g), plus 1/12 for the quantization.  With n values the
+# estimate is var * chi2(n - 1) / (n - 1); its bounds come from the
+# Wilson-Hilferty form of the chi-square quantile,
+#   q(z) = (1 - 2/(9k) + z * sqrt(2/(9k)))^3,  k = n - 1,
+# at z = 4.892, i.e. a 5e-7 tail on each side: a correct model fails one check
+# once in a million runs.  The model's deviate (a sum of 12 uniforms) has a
+# kurtosis of 2.9, below the Gaussian 3, so its variance estimate spreads
+# slightly less and the bounds are conservative.  NOISE_FILLS = 8 gives
+# n = 512, bounds 0.72..1.34 times the model: noise off by sqrt(2) (variance
+# x2 or x0.5) lands inside them with a probability below 1e-8.
+NOISE_FILLS=8
+NOISE_Z=4.892
 noise_var() { # CTRL1 CTRL2
 	wr $A 0x2b "$2"
-	for i in 1 2 3 4; do
+	i=0
+	while [ $i -lt $NOISE_FILLS ]; do
 		fill_and_stop 0x80 "$1" || return 1
 		drain 32
+		i=$((i + 1))
 	done | awk '{ for (i = 1; i <= NF; i += 3) { s += $i + $(i + 1); q += $i * $i + $(i + 1) * $(i + 1); n += 2 } }
-		END { m = s / n; printf "%.3f\n", q / n - m * m }'
+		END { if (n < 2) exit 1; m = s / n; printf "%d %.4f\n", n, (q - n * m * m) / (n - 1) }'
 }
 expect_var() { # DENSITY OSR
-	awk -v d="$1" -v o="$2" 'BEGIN { s = d * 4096 / 1e6; printf "%.3f\n", s * s * 800 / o + 1 / 12 }'
+	calc %.4f 's * s * 800 / o + 1 / 12' s="$(calc %.8f "$1 * 4096 / 1e6")" o="$2"
 }
-v=$(noise_var 0x09 0x00)
-e=$(expect_var 126 4)
-check_near "normal mode at 400 Hz: variance $v counts^2 (model $e)" "$e" "$v" "$(awk -v e="$e" 'BEGIN { print e * 0.35 }')"
-v=$(noise_var 0x25 0x02)
-e=$(expect_var 99 32)
-check_near "LNOISE, high resolution at 50 Hz: variance $v (model $e)" "$e" "$v" "$(awk -v e="$e" 'BEGIN { print e * 0.35 }')"
+chi2_bound() { # N Z: the ratio estimate / variance below which a fraction tail(Z) falls
+	calc %.4f '(1 - a + z * root(a)) * (1 - a + z * root(a)) * (1 - a + z * root(a))' \
+		a="$(calc %.10f "2 / (9 * ($1 - 1))")" z="$2"
+}
+check_noise() { # DESC CTRL1 CTRL2 DENSITY OSR
+	set -- "$@" $(noise_var "$2" "$3")
+	e=$(expect_var "$4" "$5")
+	if [ "$6" != $((64 * NOISE_FILLS)) ]; then
+		not_ok "$1" "expected $((64 * NOISE_FILLS)) values, got '$6'"
+		return 1
+	fi
+	lo=$(calc %.4f "e * b" e="$e" b="$(chi2_bound "$6" -$NOISE_Z)")
+	hi=$(calc %.4f "e * b" e="$e" b="$(chi2_bound "$6" $NOISE_Z)")
+	check_range "$1: variance $7 counts^2 over $6 values (model $e)" "$lo" "$hi" "$7"
+}
+check_noise "normal mode at 400 Hz" 0x09 0x00 126 4
+check_noise "LNOISE, high resolution at 50 Hz" 0x25 0x02 99 32
 sim_unload
 dmesg_clean "no kernel warnings"
 bench_end
