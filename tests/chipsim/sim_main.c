@@ -36,6 +36,7 @@ const char *const sim_counter_names[SIM_CNT_NUM] = {
 	[SIM_CNT_IRQ_STORMS] = "irq_storms",
 	[SIM_CNT_IRQ_IDLE_ACTIVE] = "irq_idle_active",
 	[SIM_CNT_IRQ_TEST_HANDLED] = "irq_test_handled",
+	[SIM_CNT_SAMPLES_SLIPPED] = "samples_slipped",
 };
 
 static int param_parts[SIM_MAX_PARTS];

@@ -749,8 +749,16 @@ static enum hrtimer_restart sim_timer_fn(struct hrtimer *timer)
 		ret = HRTIMER_NORESTART;
 	} else {
 		n = hrtimer_forward_now(timer, ns_to_ktime(sim_period_ns(part)));
-		/* a guest stalled for long loses samples, as a timebase slip */
-		n = min_t(u64, n, 2 * SIM_FIFO_DEPTH);
+		/*
+		 * A guest stalled for long loses samples, as a timebase slip.
+		 * They are counted, so a test can tell a slow host from a
+		 * wrong data rate.
+		 */
+		if (n > 2 * SIM_FIFO_DEPTH) {
+			part->counters[SIM_CNT_SAMPLES_SLIPPED] +=
+				n - 2 * SIM_FIFO_DEPTH;
+			n = 2 * SIM_FIFO_DEPTH;
+		}
 		while (n--)
 			sim_make_sample(part);
 		sim_update_lines(part);
