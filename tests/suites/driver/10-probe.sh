@@ -32,7 +32,10 @@ check_eq "INT2: every source routed to INT2" 0 $(($(sim_reg 0 0x2e) & 1))
 enable_scan
 check "INT2: capture runs" capture 1 /tmp/int2.bin
 set -- $(scan_stats /tmp/int2.bin 2)
-check_range "INT2: samples arrived" 50 130 "$1"
+# the driver's default rate is 100 Hz; what arrived is bounded by what the model
+# made, not by the nominal second, which a loaded host stretches
+check_rate "INT2: the part converted" 100 1
+check_range "INT2: samples arrived" 50 "$CAP_GENERATED" "$1"
 check_range "INT2: on the INT2 line" 50 1000 "$(sim_counter 0 irqs_int2)"
 check_eq "INT2: nothing on INT1" 0 "$(sim_counter 0 irqs_int1)"
 drv_down

@@ -17,7 +17,7 @@ check_capture() {
 	fi
 	lost=$((CAP_GENERATED - n))
 	log "$mode: $n scans of $CAP_GENERATED generated ($lost missing, model overwrote $CAP_OVERWRITTEN), overruns reported $CAP_OVERRUNS; stats: $*"
-	check_range "$mode: about 8000 samples made in 10 s" 7600 8800 "$CAP_GENERATED"
+	check_rate "$mode" 800 $SECONDS_RUN
 	check_range "$mode: no more scans than samples" 1 "$CAP_GENERATED" "$n"
 	check_eq "$mode: x is 0 in every scan" "0 0" "$3 $4"
 	check_eq "$mode: y is 0 in every scan" "0 0" "$5 $6"

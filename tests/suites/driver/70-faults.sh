@@ -66,7 +66,9 @@ for ppm in 10000 200000; do
 	check_eq "$pct: z reads 1 g at 4 g" 2048 "$(attr in_accel_z_raw)"
 	check "$pct: capture works" capture 1 /tmp/f.bin
 	set -- $(scan_stats /tmp/f.bin 2)
-	check_range "$pct: about 100 samples in 1 s" 80 130 "$1"
+	# at most what the model made: a loaded host stretches the nominal second
+	check_rate "$pct: the part converted" 100 1
+	check_range "$pct: about 100 samples in 1 s" 80 "$CAP_GENERATED" "$1"
 	check_eq "$pct: captured z is 1 g" "2048 2048" "$6 $7"
 	check_eq "$pct: no write while active" 0 "$(violations)"
 done

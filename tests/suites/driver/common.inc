@@ -77,23 +77,41 @@ counter() {
 # capture SECONDS FILE: runs the buffer for SECONDS, then saves every scan it holds
 # to FILE in one read (the buffer must be long enough for the whole run).
 # CAP_GENERATED: samples the model made meanwhile, CAP_OVERWRITTEN: the model's FIFO
-# losses, CAP_OVERRUNS: the losses the driver reported.
+# losses, CAP_OVERRUNS: the losses the driver reported, CAP_SLIPPED: conversions the
+# model skipped while the guest stalled, CAP_ELAPSED: guest seconds around it all.
 capture() {
 	rm -f "$2"
 	read -r _r0 <"$DEV/buffer/overruns"
 	_o0=$(counter samples_overwritten)
+	read -r _t0 _ </proc/uptime
+	_s0=$(counter samples_slipped)
 	_g0=$(counter samples_generated)
 	echo 1 >"$DEV/buffer/enable" || return 1
 	sleep "$1"
 	echo 0 >"$DEV/buffer/enable" || return 1
 	_g1=$(counter samples_generated)
+	_s1=$(counter samples_slipped)
+	read -r _t1 _ </proc/uptime
 	CAP_GENERATED=$((_g1 - _g0))
+	CAP_SLIPPED=$((_s1 - _s0))
+	# /proc/uptime counts whole hundredths: the span may be 0.01 s longer
+	CAP_ELAPSED=$(awk -v a="$_t0" -v b="$_t1" 'BEGIN { printf "%.2f", b - a + 0.01 }')
 	CAP_OVERWRITTEN=$(($(counter samples_overwritten) - _o0))
 	read -r _r1 <"$DEV/buffer/overruns"
 	CAP_OVERRUNS=$((_r1 - _r0))
 	_avail=$(cat "$DEV/buffer/data_available") || return 1
 	[ "$_avail" -gt 0 ] || return 1
 	dd if="/dev/$(basename "$DEV")" of="$2" bs=$((_avail * 16)) count=1 2>/dev/null
+}
+
+# check_rate DESC HZ SECONDS: after capture SECONDS, the model converted at HZ the
+# whole time the buffer ran. The part is active from the enable to the disable, so
+# for at least SECONDS and at most CAP_ELAPSED; samples it skipped while a loaded
+# host stalled the guest count too, so the bound holds however slow the host is.
+check_rate() {
+	check_range "$1: $((CAP_GENERATED + CAP_SLIPPED)) samples ($CAP_SLIPPED slipped) at $2 Hz in $3 to $CAP_ELAPSED s" \
+		$(($2 * $3 - 1)) "$(awk -v r="$2" -v t="$CAP_ELAPSED" 'BEGIN { printf "%d", r * t + 1 }')" \
+		$((CAP_GENERATED + CAP_SLIPPED))
 }
 
 # scan_stats FILE SHIFT: 16-byte scans (three big-endian s16, padding, s64 ns) ->
