@@ -118,8 +118,8 @@ check_eq "seed reads back" 43 "$(sim_get 0 seed)"
 # estimate is var * chi2(n - 1) / (n - 1); its bounds come from the
 # Wilson-Hilferty form of the chi-square quantile,
 #   q(z) = (1 - 2/(9k) + z * sqrt(2/(9k)))^3,  k = n - 1,
-# at z = 4.892, i.e. a 5e-7 tail on each side: a correct model fails one check
-# once in a million runs.  The model's deviate (a sum of 12 uniforms) has a
+# at z = 4.892, i.e. a 5e-7 tail on each side: with a correct model each check
+# fails once in a million runs.  The model's deviate (a sum of 12 uniforms) has a
 # kurtosis of 2.9, below the Gaussian 3, so its variance estimate spreads
 # slightly less and the bounds are conservative.  NOISE_FILLS = 8 gives
 # n = 512, bounds 0.72..1.34 times the model: noise off by sqrt(2) (variance
