@@ -15,6 +15,16 @@ codes() {
 clear_codes() {
 	: >"$T/trace"
 }
+has_codes() {
+	[ -n "$(codes)" ]
+}
+# await_codes: the stimulus' event needs a few samples at 100 Hz, but a loaded host
+# can hold the guest's interrupt thread past a fixed window; wait up to 5 s for the
+# first code, then 0.5 s more so that any other code the stimulus set off shows too.
+await_codes() {
+	wait_for 5 has_codes
+	sleep 0.5
+}
 
 # IIO event codes (include/uapi/linux/iio/types.h): type << 56 | dir << 48 |
 # modifier << 40 | IIO_ACCEL (3) << 32. MAG = 1, THRESH = 0; RISING = 1, FALLING = 2;
@@ -56,7 +66,7 @@ for P in 8451 8452 8453; do
 	sleep 0.3
 	clear_codes
 	sim_set 0 orientation +X
-	sleep 0.5
+	await_codes
 	check_eq "$P: transient x fired, and nothing else" "$TRANS_X" "$(codes)"
 	check "$P: transient x off" sh -c "echo 0 > $E/in_accel_x_mag_rising_en"
 	sim_set 0 orientation +Z
@@ -76,7 +86,7 @@ for P in 8451 8452 8453; do
 	clear_codes
 	check_eq "$P: resting is no freefall" "" "$(codes)"
 	sim_set 0 orientation 0 0 0
-	sleep 0.5
+	await_codes
 	check_eq "$P: freefall fired" "$FREEFALL" "$(codes)"
 	sim_set 0 orientation +Z
 	check "$P: freefall off" sh -c "echo 0 > $E/in_accel_x\&y\&z_mag_falling_en"
@@ -87,7 +97,7 @@ for P in 8451 8452 8453; do
 	sleep 0.3
 	clear_codes
 	sim_set 0 orientation +Y
-	sleep 0.5
+	await_codes
 	check_eq "$P: motion y fired" "$MOTION_Y" "$(codes)"
 	check "$P: motion y off" sh -c "echo 0 > $E/in_accel_y_thresh_rising_en"
 	sim_set 0 orientation +Z
