@@ -55,7 +55,7 @@ for seed in 52 53 54; do
 	fi
 	helper_drv_down
 done
-# No dmesg_clean here: unloading the driver after a bus fault during a buffered capture
-# warns in remove_proc_entry (irq/N still has the trigger consumer), a driver issue
-# outside the helper, reported; the other scenarios check dmesg.
+# Unloading the driver after a bus fault during a buffered capture once leaked the
+# trigger consumer's IRQ (a WARN in remove_proc_entry); this keeps that fixed.
+dmesg_clean "no kernel warnings after faults during capture and unload"
 bench_end
