@@ -234,6 +234,29 @@ void note_quantisation(Session& session, double noise_g) {
     }
 }
 
+// Judges a finished record against its checks: a pass is saved and kept, a
+// failure puts the as-found calibbias back and is reported, not raised.
+Result<CalibrationRecord> conclude(Session& session, const Persist& persist,
+                                   CalibrationRecord record) {
+    record.pass = all_pass(record.checks);
+    record.notes = session.final_notes();
+    record.device_time_s = session.device_time_s();
+    if (!record.pass) {
+        record.notes.push_back("limits failed: the as-found calibbias is restored");
+        if (auto r = session.abandon(); !r) {
+            return r.error();
+        }
+        return record;
+    }
+    if (auto saved = persist(record); !saved) {
+        return session.fail(saved.error());
+    }
+    if (auto done = session.complete(); !done) {
+        return done.error();
+    }
+    return record;
+}
+
 enum class FlatKind { flat, zero };
 
 Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const ProcedureOptions& options,
@@ -326,23 +349,7 @@ Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const Procedure
         measured.offset_g = {0.0, 0.0, 0.0};
     }
     record.checks = check_limits(measured, options.limits);
-    record.pass = all_pass(record.checks);
-    record.notes = session.final_notes();
-    record.device_time_s = session.device_time_s();
-    if (!record.pass) {
-        record.notes.push_back("limits failed: the as-found calibbias is restored");
-        if (auto r = session.abandon(); !r) {
-            return make_error(r.error().kind, r.error().message);
-        }
-        return record;
-    }
-    if (auto saved = persist(record); !saved) {
-        return session.fail(saved.error());
-    }
-    if (auto done = session.complete(); !done) {
-        return done.error();
-    }
-    return record;
+    return conclude(session, persist, std::move(record));
 }
 
 struct SixProgress {
@@ -437,23 +444,7 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
     record.residual_g = residual;
     record.checks = check_limits(
         Measurements{part_offset, record.noise_g, residual, solution->sensitivity}, options.limits);
-    record.pass = all_pass(record.checks);
-    record.notes = session.final_notes();
-    record.device_time_s = session.device_time_s();
-    if (!record.pass) {
-        record.notes.push_back("limits failed: the as-found calibbias is restored");
-        if (auto r = session.abandon(); !r) {
-            return r.error();
-        }
-        return record;
-    }
-    if (auto saved = persist(record); !saved) {
-        return session.fail(saved.error());
-    }
-    if (auto done = session.complete(); !done) {
-        return done.error();
-    }
-    return record;
+    return conclude(session, persist, std::move(record));
 }
 
 }  // namespace
