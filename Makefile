@@ -41,5 +41,7 @@ lint: need-deps
 bench: need-deps
 	bench/run
 
+include $(wildcard mk/*.mk)
+
 clean:
 	rm -rf build
