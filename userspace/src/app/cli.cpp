@@ -45,6 +45,7 @@ struct CommandOptions {
     std::string six_face;
     bool six_clear = false;
     std::string method = "mean4";
+    bool restore_if_present = false;
 };
 
 int exit_code_for(const Error& error) {
@@ -202,6 +203,14 @@ class Command {
         info_ = device_->info();
         if (name == "show") {
             return show();
+        }
+        // Checked before the lock, which would create the store directory: at boot the
+        // unit's sandbox leaves it read-only, and a board never calibrated has no store.
+        if (name == "restore" && options.restore_if_present) {
+            auto saved = store_.load(info_.store_key);
+            if (saved && !*saved) {
+                return nothing_to_restore();
+            }
         }
         // Everything else changes the device: one run per device at a time.
         auto lock = DeviceLock::acquire(store_.directory(), info_.store_key);
@@ -478,17 +487,31 @@ class Command {
                 fmt::format("{}: calibbias reads back {} {} {}, not {} {} {}", what, (*after)[0],
                             (*after)[1], (*after)[2], lsb[0], lsb[1], lsb[2])));
         }
-        nlohmann::json doc{{"procedure", what},
-                           {"device", info_.store_key},
-                           {"serial", global_.serial},
-                           {"timestamp", utc_timestamp()},
-                           {"tool_version", IIO_ACCEL_CAL_VERSION},
-                           {"as_found_lsb", {(*before)[0], (*before)[1], (*before)[2]}},
-                           {"as_left_lsb", {lsb[0], lsb[1], lsb[2]}},
-                           {"pass", true}};
+        nlohmann::json doc = action_record(what);
+        doc["as_found_lsb"] = {(*before)[0], (*before)[1], (*before)[2]};
+        doc["as_left_lsb"] = {lsb[0], lsb[1], lsb[2]};
         return reporter_.action(
             doc, fmt::format("{}: calibbias X {} Y {} Z {} LSB (was {} {} {})\n", what, lsb[0],
                              lsb[1], lsb[2], (*before)[0], (*before)[1], (*before)[2]));
+    }
+
+    nlohmann::json action_record(const std::string& what) const {
+        return {{"procedure", what},
+                {"device", info_.store_key},
+                {"serial", global_.serial},
+                {"timestamp", utc_timestamp()},
+                {"tool_version", IIO_ACCEL_CAL_VERSION},
+                {"pass", true}};
+    }
+
+    // restore --if-present on a board with no saved file: a pass that wrote nothing.
+    int nothing_to_restore() {
+        const std::string note = fmt::format("no saved calibration for {} in {}; nothing written",
+                                             info_.store_key, store_.directory().string());
+        nlohmann::json doc = action_record("restore");
+        doc["written"] = false;
+        doc["note"] = note;
+        return reporter_.action(doc, "restore: " + note + "\n");
     }
 
     int restore() {
@@ -570,7 +593,11 @@ int run_cli(int argc, char** argv, const CancelToken& cancel) {
     app.add_subcommand("show", "show the device's calibbias, settings and saved calibration");
     app.add_subcommand("reset", "set the offset registers to 0");
     app.add_subcommand("verify", "measure the residual on the face that is up, write nothing");
-    app.add_subcommand("restore", "write the saved calibration back (after a reset or reboot)");
+    auto* restore =
+        app.add_subcommand("restore", "write the saved calibration back (after a reset or reboot)");
+    restore->add_flag("--if-present", options.restore_if_present,
+                      "a device with no saved calibration is not an error: say so, write "
+                      "nothing and exit 0 (a corrupt file still fails)");
 
     try {
         app.parse(argc, argv);
