@@ -163,6 +163,7 @@ struct sim_pin {
 	unsigned int index;		/* 0 = INT1, 1 = INT2 */
 	bool wired;
 	unsigned int virq;
+	irq_hw_number_t hwirq;		/* the line of the model's interrupt controller */
 	unsigned int trigger;		/* IRQ_TYPE_* the host programmed */
 	bool masked;
 	bool level_high;		/* electrical level the host sees */
@@ -241,23 +242,65 @@ struct sim_part {
 	struct regulator_consumer_supply rsupply[2];
 	char rname[2][32];
 	struct regulator_dev *rdev[2];
+	struct sim_rail *rail[2];		/* device-tree mode: NULL is always on */
+	struct device_node *np;			/* device-tree mode: the client's node */
 	struct regulator *test_supply[2];	/* the supply_test consumer */
 	bool test_supply_on[2];
 	struct dentry *dbg_dir;
 	struct sim_dbg_file dbg_files[SIM_DBG_FILES];
 };
 
+/* Device-tree mode: a supply rail of the simulated board, shared by parts. */
+#define SIM_MAX_RAILS		4
+
+struct sim_rail {
+	struct sim_bus *bus;
+	struct device_node *np;
+	struct regulator_desc desc;
+	struct regulator_dev *rdev;
+	bool on;
+	u64 enables, disables;
+};
+
+/* Device-tree mode: lines of the model's interrupt controller. */
+#define SIM_OF_IRQ_LINES	64
+
 struct sim_bus {
 	struct device *root;
+	bool from_dt;			/* built from a device-tree node, not parameters */
 	struct i2c_adapter adap;
 	bool adap_added;
-	struct fwnode_handle *irq_fwnode;
+	struct fwnode_handle *irq_fwnode;	/* the domain's: named, or the DT node's */
+	unsigned int irq_lines;
+	struct sim_rail rails[SIM_MAX_RAILS];
+	unsigned int num_rails;
 	struct irq_domain *irq_domain;
 	struct irq_work irq_work;
 	struct dentry *dbg_root;
 	unsigned int num_parts;
 	struct sim_part parts[SIM_MAX_PARTS];
 };
+
+/* sim_main.c */
+int sim_add_adapter(struct sim_bus *bus, struct device_node *of_node);
+const struct sim_part_info *sim_info_by_compatible(const struct device_node *np);
+bool sim_params_describe_parts(void);
+u64 sim_load_seed(void);
+void sim_supply_changed(struct sim_part *part, bool was_powered);
+void sim_teardown(struct sim_bus *bus);
+
+/* sim_of.c: the model as a platform device from the device tree */
+#if IS_ENABLED(CONFIG_OF)
+bool sim_of_board_present(void);
+int sim_of_register(void);
+void sim_of_unregister(void);
+void sim_of_rails_unregister(struct sim_bus *bus);
+#else
+static inline bool sim_of_board_present(void) { return false; }
+static inline int sim_of_register(void) { return -ENODEV; }
+static inline void sim_of_unregister(void) { }
+static inline void sim_of_rails_unregister(struct sim_bus *bus) { }
+#endif
 
 /* sim_model.c */
 void sim_part_init_state(struct sim_part *part, u64 seed);

@@ -209,11 +209,17 @@ static int sim_irq_map(struct irq_domain *d, unsigned int virq,
 		       irq_hw_number_t hw)
 {
 	struct sim_bus *bus = d->host_data;
-	struct sim_pin *pin;
+	struct sim_pin *pin = NULL;
+	unsigned int p, i;
 
-	if (hw >= bus->num_parts * SIM_PINS)
+	for (p = 0; p < bus->num_parts && !pin; p++)
+		for (i = 0; i < SIM_PINS && !pin; i++)
+			if (bus->parts[p].pins[i].wired &&
+			    bus->parts[p].pins[i].hwirq == hw)
+				pin = &bus->parts[p].pins[i];
+	/* a line no pin of a simulated part drives */
+	if (!pin)
 		return -EINVAL;
-	pin = &bus->parts[hw / SIM_PINS].pins[hw % SIM_PINS];
 	irq_set_chip_data(virq, pin);
 	irq_set_chip_and_handler(virq, &sim_irq_chip, handle_level_irq);
 	irq_set_noprobe(virq);
@@ -230,14 +236,22 @@ int sim_irq_setup(struct sim_bus *bus)
 	unsigned int p, i;
 
 	init_irq_work(&bus->irq_work, sim_irq_work_fn);
-	bus->irq_fwnode = irq_domain_alloc_named_fwnode("mma845x-sim");
-	if (!bus->irq_fwnode)
-		return -ENOMEM;
+	/* Parameters wire part p's pins to lines 2p and 2p + 1; a device tree says. */
+	if (!bus->from_dt) {
+		bus->irq_fwnode = irq_domain_alloc_named_fwnode("mma845x-sim");
+		if (!bus->irq_fwnode)
+			return -ENOMEM;
+		bus->irq_lines = bus->num_parts * SIM_PINS;
+		for (p = 0; p < bus->num_parts; p++)
+			for (i = 0; i < SIM_PINS; i++)
+				bus->parts[p].pins[i].hwirq = p * SIM_PINS + i;
+	}
 	bus->irq_domain = irq_domain_create_linear(bus->irq_fwnode,
-						   bus->num_parts * SIM_PINS,
+						   bus->irq_lines,
 						   &sim_irq_domain_ops, bus);
 	if (!bus->irq_domain) {
-		irq_domain_free_fwnode(bus->irq_fwnode);
+		if (!bus->from_dt)
+			irq_domain_free_fwnode(bus->irq_fwnode);
 		bus->irq_fwnode = NULL;
 		return -ENOMEM;
 	}
@@ -248,8 +262,7 @@ int sim_irq_setup(struct sim_bus *bus)
 
 			if (!pin->wired)
 				continue;
-			virq = irq_create_mapping(bus->irq_domain,
-						  p * SIM_PINS + i);
+			virq = irq_create_mapping(bus->irq_domain, pin->hwirq);
 			if (!virq)
 				return -ENOMEM;
 			pin->virq = virq;
@@ -288,7 +301,7 @@ void sim_irq_teardown(struct sim_bus *bus)
 	if (bus->irq_domain)
 		irq_domain_remove(bus->irq_domain);
 	bus->irq_domain = NULL;
-	if (bus->irq_fwnode)
+	if (bus->irq_fwnode && !bus->from_dt)
 		irq_domain_free_fwnode(bus->irq_fwnode);
 	bus->irq_fwnode = NULL;
 }

@@ -10,6 +10,7 @@
 #include <linux/kernel.h>
 #include <linux/module.h>
 #include <linux/moduleparam.h>
+#include <linux/of.h>
 #include <linux/slab.h>
 #include <linux/string.h>
 
@@ -200,7 +201,7 @@ static const struct i2c_algorithm sim_algo = {
 };
 
 /* Called with the lock held whenever a supply changes. */
-static void sim_supply_changed(struct sim_part *part, bool was_powered)
+void sim_supply_changed(struct sim_part *part, bool was_powered)
 {
 	bool powered = sim_powered(part);
 
@@ -435,7 +436,34 @@ static const struct sim_part_info *sim_info_of(int id)
 	return &sim_part_infos[0];
 }
 
-static void sim_teardown(struct sim_bus *bus)
+/* The part a device-tree client node describes: "fsl,<name>", or NULL. */
+const struct sim_part_info *sim_info_by_compatible(const struct device_node *np)
+{
+	char compatible[24];
+	unsigned int j;
+
+	for (j = 0; j < ARRAY_SIZE(sim_part_infos); j++) {
+		snprintf(compatible, sizeof(compatible), "fsl,%s",
+			 sim_part_infos[j].name);
+		if (of_device_is_compatible(np, compatible))
+			return &sim_part_infos[j];
+	}
+	return NULL;
+}
+
+/* A device tree describes the parts itself; these parameters would contradict it. */
+bool sim_params_describe_parts(void)
+{
+	return n_parts || n_addrs || n_int_pins || n_client_names ||
+	       n_mount_matrix || label || !instantiate;
+}
+
+u64 sim_load_seed(void)
+{
+	return seed;
+}
+
+void sim_teardown(struct sim_bus *bus)
 {
 	unsigned int i, id;
 
@@ -443,9 +471,14 @@ static void sim_teardown(struct sim_bus *bus)
 	for (i = 0; i < bus->num_parts; i++) {
 		struct sim_part *part = &bus->parts[i];
 
-		if (part->client)
+		/* the i2c core made and unmakes the clients of a device tree */
+		if (part->client && bus->from_dt)
+			put_device(&part->client->dev);
+		else if (part->client)
 			i2c_unregister_device(part->client);
 		part->client = NULL;
+		of_node_put(part->np);
+		part->np = NULL;
 		if (part->swnode_registered)
 			software_node_unregister(&part->swnode);
 		part->swnode_registered = false;
@@ -459,9 +492,37 @@ static void sim_teardown(struct sim_bus *bus)
 		for (id = 0; id < 2; id++)
 			if (bus->parts[i].rdev[id])
 				regulator_unregister(bus->parts[i].rdev[id]);
-	if (bus->root)
+	if (bus->from_dt)
+		sim_of_rails_unregister(bus);
+	else if (bus->root)
 		root_device_unregister(bus->root);
 	kfree(bus);
+}
+
+/*
+ * Adds the bus's adapter under bus->root; with @of_node the i2c core
+ * instantiates that node's children as clients on it.
+ */
+int sim_add_adapter(struct sim_bus *bus, struct device_node *of_node)
+{
+	unsigned int i;
+	int ret;
+
+	bus->adap.owner = THIS_MODULE;
+	bus->adap.algo = &sim_algo;
+	bus->adap.dev.parent = bus->root;
+	bus->adap.dev.of_node = of_node;
+	strscpy(bus->adap.name, "mma845x-sim", sizeof(bus->adap.name));
+	i2c_set_adapdata(&bus->adap, bus);
+	ret = i2c_add_adapter(&bus->adap);
+	if (ret)
+		return ret;
+	bus->adap_added = true;
+	for (i = 0; i < bus->num_parts; i++)
+		snprintf(bus->parts[i].client_name,
+			 sizeof(bus->parts[i].client_name), "%d-%04x",
+			 bus->adap.nr, bus->parts[i].addr);
+	return 0;
 }
 
 static int __init sim_init(void)
@@ -470,6 +531,17 @@ static int __init sim_init(void)
 	unsigned int i;
 	int ret;
 
+	if (sim_of_board_present()) {
+		if (sim_params_describe_parts()) {
+			pr_err("mma845x_sim: the device tree describes the parts; parts, addrs, int_pins, instantiate, client_names, mount_matrix and label must stay unset\n");
+			return -EINVAL;
+		}
+		if (sim_nak_errno != ENXIO && sim_nak_errno != EIO) {
+			pr_err("mma845x_sim: nak_errno must be 6 (ENXIO) or 5 (EIO)\n");
+			return -EINVAL;
+		}
+		return sim_of_register();
+	}
 	ret = sim_check_params();
 	if (ret)
 		return ret;
@@ -499,22 +571,11 @@ static int __init sim_init(void)
 	if (ret)
 		goto fail;
 
-	bus->adap.owner = THIS_MODULE;
-	bus->adap.algo = &sim_algo;
-	bus->adap.dev.parent = bus->root;
-	strscpy(bus->adap.name, "mma845x-sim", sizeof(bus->adap.name));
-	i2c_set_adapdata(&bus->adap, bus);
-	ret = i2c_add_adapter(&bus->adap);
+	ret = sim_add_adapter(bus, NULL);
 	if (ret)
 		goto fail;
-	bus->adap_added = true;
-
 	for (i = 0; i < bus->num_parts; i++) {
-		struct sim_part *part = &bus->parts[i];
-
-		snprintf(part->client_name, sizeof(part->client_name),
-			 "%d-%04x", bus->adap.nr, part->addr);
-		ret = sim_register_supplies(bus, part);
+		ret = sim_register_supplies(bus, &bus->parts[i]);
 		if (ret)
 			goto fail;
 	}
@@ -541,7 +602,10 @@ fail:
 
 static void __exit sim_exit(void)
 {
-	sim_teardown(sim_bus);
+	if (sim_bus)
+		sim_teardown(sim_bus);
+	else
+		sim_of_unregister();
 }
 
 module_init(sim_init);
