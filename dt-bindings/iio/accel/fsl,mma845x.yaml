@@ -88,3 +88,22 @@ examples:
             label = "accel-base";
         };
     };
+  - |
+    /*
+     * The shape mainline's fsl,mma8452.yaml describes, unchanged: both pins
+     * wired, INT2 listed first (so the driver routes its interrupts to INT2),
+     * open-drain lines, no supplies, matrix or label.
+     */
+    i2c {
+        #address-cells = <1>;
+        #size-cells = <0>;
+
+        accelerometer@1d {
+            compatible = "fsl,mma8453";
+            reg = <0x1d>;
+            interrupt-parent = <&gpio2>;
+            interrupts = <5 0>, <6 0>;
+            interrupt-names = "INT2", "INT1";
+            drive-open-drain;
+        };
+    };
