@@ -27,6 +27,7 @@ add_library(accelcal_core STATIC
   lib/src/stats.cpp
   lib/src/stillness.cpp
   lib/src/solvers.cpp
+  lib/src/offset_estimate.cpp
   lib/src/limits.cpp
   lib/src/record.cpp
   lib/src/store_format.cpp)
@@ -60,6 +61,7 @@ include(Catch)
 add_executable(unit-tests
   tests/test_conversions.cpp
   tests/test_solvers.cpp
+  tests/test_offset_estimate.cpp
   tests/test_stillness.cpp
   tests/test_limits_record.cpp
   tests/test_store.cpp

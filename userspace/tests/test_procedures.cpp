@@ -110,6 +110,59 @@ TEST_CASE("the default sample count follows the measured noise", "[procedures][f
     CHECK(max_abs_mg(noisy.device.true_offset_g()) <= 1.25);
 }
 
+TEST_CASE("flat spends its samples once: still windows and the check count towards the average",
+          "[procedures][flat]") {
+    const int bits = GENERATE(14, 12, 10);
+    Bench bench(bits, 21);
+    bench.device.physics.noise_g = 0.004;
+    bench.device.physics.bias_g = {0.012, -0.027, 0.018};
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+    // 50 Hz in the fake: 12-sample windows, of which the judge needs 3 to agree. Before the
+    // estimate was shared, the re-measurement alone took samples_per_face again.
+    const std::size_t window = 12;
+    CHECK(bench.device.samples_taken() <= record->samples_per_face + window);
+    CHECK(bench.device.samples_taken() >= record->samples_per_face);
+    // The as-found average, then the shorter check after the write.
+    REQUIRE(record->faces.size() >= 2);
+    CHECK(record->faces[1].face == "+Z (after the write)");
+    CHECK(record->faces[1].samples < record->faces[0].samples / 4);
+}
+
+TEST_CASE("a board bumped between the average and the check fails and restores",
+          "[procedures][flat][rollback]") {
+    Bench bench(14, 22);
+    bench.device.physics.bias_g = {0.020, 0.010, -0.015};
+    const Triple as_found = *bench.device.calibbias();
+    // A 1 degree tilt about Y once the first write is in: 17 mg on X.
+    bench.device.on_sample = [&](std::size_t, FakeDevice::Physics& p) {
+        if (!bench.device.calibbias_history.empty()) {
+            p.gravity_g = {0.01745, 0.0, 0.99985};
+        }
+    };
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE_FALSE(record.ok());
+    CHECK(record.error().kind == ErrorKind::procedure);
+    CHECK(record.error().message.find("the board moved") != std::string::npos);
+    CHECK(record.error().message.find("restoring the as-found calibbias: done") !=
+          std::string::npos);
+    CHECK(*bench.device.calibbias() == as_found);
+    CHECK(bench.persisted == 0);
+}
+
+TEST_CASE("a part whose OFF step is not 1/512 g is refused, not half calibrated",
+          "[procedures][flat][rollback]") {
+    Bench bench(14, 23);
+    bench.device.physics.bias_g = {0.060, -0.050, 0.0};
+    bench.device.physics.off_step_g = 1.0 / 400.0;
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE_FALSE(record.ok());
+    CHECK(record.error().message.find("do not add 1/512 g per LSB") != std::string::npos);
+    CHECK(*bench.device.calibbias() == Triple{0, 0, 0});
+    CHECK(bench.persisted == 0);
+}
+
 TEST_CASE("a failed register write restores the as-found calibbias", "[procedures][rollback]") {
     const int nth = GENERATE(1, 2, 3);
     Bench bench(14, 7);

@@ -14,6 +14,21 @@ void SampleStats::add(const Vec3& sample) {
     }
 }
 
+void SampleStats::merge(const SampleStats& other) {
+    if (other.count_ == 0) {
+        return;
+    }
+    const double n_a = static_cast<double>(count_);
+    const double n_b = static_cast<double>(other.count_);
+    const double n = n_a + n_b;
+    for (std::size_t i = 0; i < 3; ++i) {
+        const double delta = other.mean_[i] - mean_[i];
+        mean_[i] += delta * n_b / n;
+        sum_squares_[i] += other.sum_squares_[i] + delta * delta * n_a * n_b / n;
+    }
+    count_ += other.count_;
+}
+
 Vec3 SampleStats::stddev() const {
     if (count_ < 2) {
         return {0.0, 0.0, 0.0};

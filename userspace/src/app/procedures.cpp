@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "accelcal/conversions.hpp"
+#include "accelcal/offset_estimate.hpp"
 #include "accelcal/solvers.hpp"
 #include "app/safety.hpp"
 #include "app/sampling.hpp"
@@ -71,6 +72,12 @@ class Session {
         }
         return samples_for_noise(noise_g, options_.noise_target_g, options_.noise_sigmas,
                                  2 * window_samples_, options_.max_samples);
+    }
+
+    // The check after a write need only resolve a quarter of a register LSB.
+    std::size_t check_samples_for(double noise_g, std::size_t full) const {
+        return samples_for_noise(noise_g, 0.25 / off_lsb_per_g, options_.noise_sigmas,
+                                 window_samples_, std::max(full, window_samples_));
     }
 
     Result<void> write(const Triple& lsb) { return calibbias_.write(lsb); }
@@ -257,6 +264,59 @@ Result<CalibrationRecord> conclude(Session& session, const Persist& persist,
     return record;
 }
 
+// How the reading after a write is checked against what the registers should give.
+struct WriteCheck {
+    const SamplingContext& ctx;
+    Face face;
+    // What the face reads apart from its offset; none for the flat method, which takes 1 g.
+    std::optional<Vec3> expected_g;
+    double noise_g;
+    std::size_t samples;       // the short check
+    std::size_t full_samples;  // a re-measurement when the short check does not fit
+};
+
+Vec3 offset_on_face(const WriteCheck& check, const SampleStats& stats) {
+    return check.expected_g ? stats.mean() - *check.expected_g
+                            : flat_offset(stats.mean(), check.face);
+}
+
+// Measures with `registers` written and adds the result to `estimate`. A short check that
+// does not fit the estimate is repeated in full; if that does not fit either, the board
+// moved or the part's OFF does not act as 1/512 g per LSB, and nothing can be trusted.
+Result<SampleStats> check_write(const WriteCheck& check, const Triple& registers,
+                                OffsetEstimate& estimate, std::vector<std::string>& notes) {
+    const double quantum_g = 1.0 / check.ctx.counts_per_g;
+    auto after = measure(check.ctx, check.samples,
+                         fmt::format("checking the write on face {}", check.face.name()));
+    if (!after) {
+        return after.error();
+    }
+    Agreement fit = estimate.agreement(offset_on_face(check, *after), registers, after->count(),
+                                       check.noise_g, quantum_g);
+    if (!fit.agrees && check.full_samples > after->count()) {
+        notes.push_back(
+            fmt::format("the check after the write was {:.3f} mg from the prediction "
+                        "(noise explains {:.3f} mg): measured again in full",
+                        max_abs(fit.difference_g) * 1e3, fit.tolerance_g * 1e3));
+        after = measure(check.ctx, check.full_samples, "measuring again after the write");
+        if (!after) {
+            return after.error();
+        }
+        fit = estimate.agreement(offset_on_face(check, *after), registers, after->count(),
+                                 check.noise_g, quantum_g);
+    }
+    if (!fit.agrees) {
+        return make_error(
+            ErrorKind::procedure,
+            fmt::format("after the write the offset is {:.3f} mg from what the registers should "
+                        "give (noise explains {:.3f} mg): the board moved, or the part's offset "
+                        "registers do not add 1/512 g per LSB",
+                        max_abs(fit.difference_g) * 1e3, fit.tolerance_g * 1e3));
+    }
+    estimate.absorb(offset_on_face(check, *after), registers, after->count());
+    return after;
+}
+
 enum class FlatKind { flat, zero };
 
 Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const ProcedureOptions& options,
@@ -297,7 +357,11 @@ Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const Procedure
     }
     note_quantisation(session, pose->noise_g);
     const std::size_t samples = session.samples_for(pose->noise_g);
-    auto as_found = measure(ctx, samples, "averaging the as-found offset");
+    const std::size_t check_samples = session.check_samples_for(pose->noise_g, samples);
+    // The estimate gets `samples` in all: the still windows, the as-found average, and the
+    // check after the write.
+    auto as_found = measure(ctx, samples - std::min(samples, check_samples),
+                            "averaging the as-found offset", pose->settled);
     if (!as_found) {
         return session.fail(as_found.error());
     }
@@ -315,32 +379,36 @@ Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const Procedure
     if (auto written = session.write(*target); !written) {
         return session.fail(written.error());
     }
-    auto after = measure(ctx, samples, "re-measuring after the write");
-    if (!after) {
-        return session.fail(after.error());
-    }
-    Vec3 residual = flat_offset(after->mean(), face);
-    if (max_abs(residual) > refine_threshold_g) {
-        auto refined = registers_nulling(residual, *target);
-        if (!refined) {
-            return session.fail(refined.error());
+    OffsetEstimate estimate(record.as_found_offset_g, session.as_found(), as_found->count());
+    const WriteCheck check{ctx, face, std::nullopt, pose->noise_g, check_samples, samples};
+    bool refined = false;
+    Vec3 residual{};
+    while (true) {
+        auto after = check_write(check, *target, estimate, session.notes());
+        if (!after) {
+            return session.fail(after.error());
         }
-        if (*refined != *target) {
-            session.notes().push_back(
-                fmt::format("refined once: residual {:.3f} mg over half a register LSB",
-                            max_abs(residual) * 1e3));
-            if (auto written = session.write(*refined); !written) {
-                return session.fail(written.error());
-            }
-            target = refined;
-            after = measure(ctx, samples, "re-measuring after the refinement");
-            if (!after) {
-                return session.fail(after.error());
-            }
-            residual = flat_offset(after->mean(), face);
+        record.faces.push_back(face_average(face, *after));
+        record.faces.back().face += refined ? " (after the refinement)" : " (after the write)";
+        residual = estimate.residual_with(*target);
+        if (refined || max_abs(residual) <= refine_threshold_g) {
+            break;
         }
+        auto better = registers_nulling(residual, *target);
+        if (!better) {
+            return session.fail(better.error());
+        }
+        if (*better == *target) {
+            break;
+        }
+        session.notes().push_back(fmt::format(
+            "refined once: residual {:.3f} mg over half a register LSB", max_abs(residual) * 1e3));
+        if (auto written = session.write(*better); !written) {
+            return session.fail(written.error());
+        }
+        target = better;
+        refined = true;
     }
-    record.faces.push_back(face_average(face, *after));
     record.as_left_lsb = *target;
     record.residual_g = residual;
     Measurements measured{record.part_offset_g, record.noise_g, residual, std::nullopt};
@@ -422,8 +490,17 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
         }
         face = *pose->face;
     }
+    // The vertical axis reads its own sensitivity, not 1 g: take that out of the residual.
+    Vec3 expected = face.gravity();
+    for (std::size_t i = 0; i < 3; ++i) {
+        expected[i] *= solution->sensitivity[i];
+    }
     const std::size_t samples = record.samples_per_face;
-    auto after = measure(ctx, samples, fmt::format("verifying on face {}", face.name()));
+    const double noise_g = std::max({record.noise_g[0], record.noise_g[1], record.noise_g[2]});
+    OffsetEstimate estimate(part_offset, {0, 0, 0}, samples);
+    const WriteCheck check{
+        ctx, face, expected, noise_g, session.check_samples_for(noise_g, samples), samples};
+    auto after = check_write(check, *target, estimate, session.notes());
     if (!after) {
         return session.fail(after.error());
     }
@@ -432,12 +509,7 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
             make_error(ErrorKind::procedure,
                        fmt::format("the board left face {} while it was verified", face.name())));
     }
-    // The vertical axis reads its own sensitivity, not 1 g: take that out of the residual.
-    Vec3 expected = face.gravity();
-    for (std::size_t i = 0; i < 3; ++i) {
-        expected[i] *= solution->sensitivity[i];
-    }
-    const Vec3 residual = after->mean() - expected;
+    const Vec3 residual = estimate.residual_with(*target);
     record.faces.push_back(face_average(face, *after));
     record.faces.back().face += " (verify)";
     record.as_left_lsb = *target;
@@ -543,7 +615,8 @@ Result<CalibrationRecord> run_six_operator(const ProcedureEnv& env, const Proced
         }
         const Face face = *pose->face;
         env.feedback.status(fmt::format("{} is up and still: measuring", face.name()));
-        auto stats = measure(ctx, *samples, fmt::format("averaging face {}", face.name()));
+        auto stats =
+            measure(ctx, *samples, fmt::format("averaging face {}", face.name()), pose->settled);
         if (!stats) {
             return session.fail(stats.error());
         }
@@ -596,7 +669,8 @@ Result<FixtureStep> run_six_fixture(const ProcedureEnv& env, const ProcedureOpti
     }
     note_quantisation(session, pose->noise_g);
     const std::size_t samples = session.samples_for(pose->noise_g);
-    auto stats = measure(ctx, samples, fmt::format("averaging face {}", face.name()));
+    auto stats =
+        measure(ctx, samples, fmt::format("averaging face {}", face.name()), pose->settled);
     if (!stats) {
         return session.fail(stats.error());
     }

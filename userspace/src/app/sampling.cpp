@@ -1,5 +1,7 @@
 #include "app/sampling.hpp"
 
+#include <deque>
+
 #include <fmt/format.h>
 
 namespace accelcal {
@@ -21,8 +23,13 @@ StillnessConfig stillness_config(const SamplingContext& ctx) {
 
 }  // namespace
 
-Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::string_view what) {
-    SampleStats total;
+Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::string_view what,
+                            SampleStats already) {
+    if (already.count() >= count) {
+        return already;
+    }
+    SampleStats total = already;
+    const std::size_t wanted = count - already.count();
     SampleStats window;
     StillnessJudge judge(stillness_config(ctx));
     std::optional<std::string> moved;
@@ -52,9 +59,9 @@ Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::
         }
         return success();
     };
-    auto sampled = ctx.device.sample(count, sink);
+    auto sampled = ctx.device.sample(wanted, sink);
     if (ctx.samples_taken != nullptr) {
-        *ctx.samples_taken += total.count();
+        *ctx.samples_taken += total.count() - already.count();
     }
     if (!sampled) {
         return sampled.error();
@@ -63,9 +70,11 @@ Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::
 }
 
 Result<StillPose> wait_until_still(const SamplingContext& ctx, const PoseFilter& accept) {
-    StillnessJudge judge(stillness_config(ctx));
+    const StillnessConfig config = stillness_config(ctx);
+    StillnessJudge judge(config);
     const auto deadline = std::chrono::steady_clock::now() + ctx.timeout;
     std::string last_reason;
+    std::deque<SampleStats> recent;
     while (true) {
         if (ctx.cancel.cancelled()) {
             return make_error(ErrorKind::procedure, "interrupted");
@@ -91,12 +100,19 @@ Result<StillPose> wait_until_still(const SamplingContext& ctx, const PoseFilter&
             return sampled.error();
         }
         const StillnessVerdict verdict = judge.add_window(window.window());
+        recent.push_back(window);
+        while (recent.size() > config.windows) {
+            recent.pop_front();
+        }
         std::string reason = verdict.reason;
         if (verdict.still) {
             StillPose pose;
             pose.mean_g = window.mean();
             pose.noise_g = judge.noise_floor_g().value_or(window.max_stddev());
             pose.face = detect_face(pose.mean_g);
+            for (const SampleStats& agreed : recent) {
+                pose.settled.merge(agreed);
+            }
             reason = accept(pose);
             if (reason.empty()) {
                 return pose;

@@ -24,13 +24,17 @@ struct SamplingContext {
     std::size_t* samples_taken = nullptr;
 };
 
-// Averages `count` samples; fails if the board moves meanwhile (judged window by window).
-Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::string_view what);
+// Averages until `count` samples are in, counting those `already` holds; fails if the board
+// moves meanwhile (judged window by window).
+Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::string_view what,
+                            SampleStats already = {});
 
 struct StillPose {
     Vec3 mean_g{};
     double noise_g = 0.0;  // the measured noise floor, per sample
     std::optional<Face> face;
+    // The windows that agreed: samples of the board at rest, good for its average.
+    SampleStats settled;
 };
 
 // Waits until the board is still and `accept` says yes to its pose; shows what it waits for.

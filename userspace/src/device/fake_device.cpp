@@ -80,7 +80,7 @@ int FakeDevice::counts_per_g() const {
 Vec3 FakeDevice::true_offset_g() const {
     Vec3 out{};
     for (std::size_t i = 0; i < 3; ++i) {
-        out[i] = physics.bias_g[i] + off_[i] / off_lsb_per_g;
+        out[i] = physics.bias_g[i] + off_[i] * physics.off_step_g;
     }
     return out;
 }
@@ -100,7 +100,7 @@ Triple FakeDevice::next_sample() {
     Triple counts{};
     for (std::size_t i = 0; i < 3; ++i) {
         const double g = physics.gain[i] * physics.gravity_g[i] + physics.bias_g[i] +
-                         off_[i] / off_lsb_per_g + wobble + noise(rng_);
+                         off_[i] * physics.off_step_g + wobble + noise(rng_);
         const long c = std::lround(g * cpg);
         counts[i] = static_cast<int>(std::clamp<long>(c, -limit, limit - 1));
     }

@@ -17,7 +17,8 @@ class FakeDevice : public AccelDevice {
         Vec3 gain{1.0, 1.0, 1.0};
         Vec3 gravity_g{0.0, 0.0, 1.0};
         double noise_g = 0.001;
-        double vibration_g = 0.0;  // amplitude of a sinusoid of 8 samples' period
+        double vibration_g = 0.0;         // amplitude of a sinusoid of 8 samples' period
+        double off_step_g = 1.0 / 512.0;  // what one OFF LSB adds; 1/512 g on a real part
     };
 
     // `bits` 14, 12 or 10: the MMA8451Q, 8452Q or 8453Q.

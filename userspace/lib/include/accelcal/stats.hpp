@@ -16,6 +16,8 @@ struct WindowStats {
 class SampleStats {
   public:
     void add(const Vec3& sample);
+    // Folds in another run of samples as if they had been added one by one.
+    void merge(const SampleStats& other);
     std::size_t count() const { return count_; }
     Vec3 mean() const { return mean_; }
     Vec3 stddev() const;
