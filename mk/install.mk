@@ -5,6 +5,8 @@
 #   make install DESTDIR=/mnt/rootfs KDIR=/path/to/linux-headers-6.1.0-58-amd64
 #   make install DRIVER=no            the helper and its files only (e.g. with DKMS)
 #   make install BLOCK_MAINLINE=no    leave Debian's mma8452 free to bind the parts
+#   make install ARCH=arm64 CROSS_COMPILE=aarch64-linux-gnu- KDIR=... HELPER_BUILDDIR=...
+#                                     a cross install needs a helper built for the target
 #
 # KDIR and KERNELRELEASE: without either, the running kernel's. With only KDIR, the
 # release is the one those headers were built for (include/generated/utsrelease.h),
@@ -92,7 +94,17 @@ install-build-helper: install-preflight
 	cmake -S userspace -B $(HELPER_BUILDDIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 	cmake --build $(HELPER_BUILDDIR) -j2 --target iio-accel-cal
 
+# A cross install (ARCH=arm64 ...) builds the driver for the target, but the helper from
+# HELPER_BUILDDIR must be built for it too: refuse a binary of another machine.
+install_elf_machine = $(if $(filter arm64,$(1)),AArch64,$(if $(filter x86 x86_64,$(1)),X86-64,$(1)))
+
 install: install-build-driver install-build-helper
+	@want='$(call install_elf_machine,$(or $(ARCH),$(shell uname -m | sed 's/aarch64/arm64/')))'; \
+	have=$$(readelf -h $(HELPER_BUILDDIR)/iio-accel-cal | sed -n 's/^ *Machine: *//p'); \
+	case "$$have" in *"$$want"*) ;; *) \
+		echo "make install: $(HELPER_BUILDDIR)/iio-accel-cal is for $$have, not $$want:" \
+			"build the helper for the target and pass HELPER_BUILDDIR=" >&2; exit 2;; \
+	esac
 ifeq ($(DRIVER),yes)
 	$(MAKE) -C $(KDIR) M=$(install_module_build) INSTALL_MOD_PATH=$(DESTDIR) \
 		INSTALL_MOD_DIR=$(MODDIR) $(install_nosign) modules_install
