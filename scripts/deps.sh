@@ -42,7 +42,7 @@ host_packages=(
 	libcli11-dev nlohmann-json3-dev libeigen3-dev libfmt-dev
 	cmake clang-format sparse linux-source-6.1 python3-ply python3-git
 	device-tree-compiler dt-schema gcc-aarch64-linux-gnu
-	dkms systemd udev
+	dkms systemd udev bash-completion
 	debootstrap e2fsprogs qemu-utils
 )
 DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
