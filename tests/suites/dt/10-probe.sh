@@ -31,6 +31,9 @@ DEV=$(iio_dev_by_name mma8451) || exit 1
 check_eq "label from the overlay" accel-main "$(attr label)"
 check_eq "in_accel_mount_matrix from the overlay" "0, -1, 0; 1, 0, 0; 0, 0, 1" \
 	"$(attr in_accel_mount_matrix)"
+iio_info >/tmp/iio_info.txt 2>&1
+check "iio_info shows the device with the overlay's label" \
+	sh -c "grep -A12 'mma8451' /tmp/iio_info.txt | grep -q 'label.*accel-main'"
 
 # the interrupt: the overlay's line 12 of &gpio is the model's INT1 of part 0
 irq=$(sim_info 0 int1_irq)
