@@ -1,5 +1,5 @@
 # make install / make uninstall: the driver, the helper and the files that restore a
-# calibration at boot. See Documentation/production-line.md ("Installing a station").
+# calibration at boot. See Documentation/production-line.md ("What gets installed").
 #
 #   make install                      the running kernel, PREFIX=/usr/local, into /
 #   make install DESTDIR=/mnt/rootfs KDIR=/path/to/linux-headers-6.1.0-58-amd64
