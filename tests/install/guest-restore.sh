@@ -45,7 +45,11 @@ check "nothing saved: it says so" grep -q "no saved calibration.*nothing written
 check_eq "nothing saved: no register written" "$writes" "$(off_writes 0)"
 check_fail "nothing saved: no store directory created" test -e /tmp/no-store
 
-saved=$(ls "$STORE"/*.json | grep -v six-state | head -n 1)
+saved=
+for f in "$STORE"/*.json; do
+	case $f in *.six-state.json) ;; *) saved=$f ;; esac
+done
+check "flat left a saved calibration" test -f "$saved"
 mkdir -p /tmp/damaged-store
 sed 's/"procedure": "flat"/"procedure": "flut"/' "$saved" >"/tmp/damaged-store/${saved##*/}"
 check_fail "the damaged copy differs from the saved file" cmp -s "$saved" "/tmp/damaged-store/${saved##*/}"
