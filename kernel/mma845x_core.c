@@ -500,8 +500,8 @@ static int mma845x_recover(struct mma845x_data *data)
 
 /*
  * Applies register updates with the part in standby and restores the mode it
- * was in. Caller holds data->lock. On a bus error the cache keeps the old
- * values and the next operation replays it into the part.
+ * was in. Caller holds data->lock. On a bus error the cache gets the old
+ * values back, and the next operation replays it into the part.
  */
 static int mma845x_update_config(struct mma845x_data *data,
 				 const struct mma845x_reg_update *updates, unsigned int count)
@@ -537,7 +537,7 @@ static int mma845x_update_config(struct mma845x_data *data,
 		ret = regmap_write(data->regmap, MMA845X_CTRL_REG1,
 				   ctrl1 & ~MMA845X_CTRL_REG1_ACTIVE);
 		if (ret)
-			goto lost;
+			goto revert;
 	}
 
 	for (done = 0; done < count; done++) {
@@ -561,21 +561,24 @@ static int mma845x_update_config(struct mma845x_data *data,
 		if (!data->fifo_on && !data->drdy_on)
 			regmap_bulk_read(data->regmap, MMA845X_OUT_X_MSB, stale, sizeof(stale));
 		ret = regmap_set_bits(data->regmap, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_ACTIVE);
-		if (ret) {
-			mma845x_cache_write(data, MMA845X_CTRL_REG1, ctrl1);
-			goto lost;
-		}
+		if (ret)
+			goto revert;
 	}
 	return 0;
 
 revert:
-	/* regmap updates its cache before the bus write; take the attempted values back. */
+	/*
+	 * The caller is told nothing changed, so the cache must say so too,
+	 * even for the writes that reached the part before the one that
+	 * failed: the resync then puts the old configuration back. (regmap
+	 * updates its cache before the bus write, so the failed one needs it
+	 * as well.)
+	 */
 	for (i = 0; i <= done && i < count; i++)
 		mma845x_cache_write(data, updates[i].reg, old[i]);
 	mma845x_cache_write(data, MMA845X_CTRL_REG1,
 			    (ctrl1 & ~MMA845X_CTRL_REG1_ACTIVE) |
 			    (data->powered ? MMA845X_CTRL_REG1_ACTIVE : 0));
-lost:
 	data->resync_needed = true;
 	return ret;
 }
@@ -1657,6 +1660,16 @@ static irqreturn_t mma845x_irq_thread(int irq, void *private)
 	u8 stale[MMA845X_SAMPLE_BYTES];
 	bool handled = false;
 	int ret;
+
+	/*
+	 * After a failed write the part may drive a source the cache no longer
+	 * enables; only the replay can quiet a level line nobody handles.
+	 */
+	if (READ_ONCE(data->resync_needed)) {
+		mutex_lock(&data->lock);
+		mma845x_recover(data);
+		mutex_unlock(&data->lock);
+	}
 
 	ret = regmap_read(data->regmap, MMA845X_CTRL_REG4, &enabled);
 	if (ret)
