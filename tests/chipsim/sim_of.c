@@ -392,10 +392,9 @@ fail:
 	return ret;
 }
 
-static int sim_of_remove(struct platform_device *pdev)
+static void sim_of_remove(struct platform_device *pdev)
 {
 	sim_teardown(platform_get_drvdata(pdev));
-	return 0;
 }
 
 static const struct of_device_id sim_of_match[] = {
@@ -410,7 +409,8 @@ static struct platform_driver sim_of_driver = {
 		.of_match_table = sim_of_match,
 	},
 	.probe = sim_of_probe,
-	.remove = sim_of_remove,
+	/* the void callback under the name both 6.1 and 6.12 have */
+	.remove_new = sim_of_remove,
 };
 
 static int sim_of_match_bound(struct device *dev, void *data)
