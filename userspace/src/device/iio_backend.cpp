@@ -33,6 +33,21 @@ struct BufferDeleter {
 };
 using BufferPtr = std::unique_ptr<iio_buffer, BufferDeleter>;
 
+// Over iiod, destroying a buffer only asks the server to close it, which it does in its
+// own thread: for a moment the driver is still buffered and refuses attribute access
+// with EBUSY. Locally the close is synchronous and this never waits.
+template <typename Access>
+auto retry_while_busy(Access access) {
+    constexpr auto grace = std::chrono::seconds(2);
+    const auto deadline = std::chrono::steady_clock::now() + grace;
+    auto rc = access();
+    while (rc == -EBUSY && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        rc = access();
+    }
+    return rc;
+}
+
 std::string errno_text(long code) {
     std::array<char, 256> text{};
     iio_strerror(static_cast<int>(code < 0 ? -code : code), text.data(), text.size());
@@ -142,9 +157,10 @@ class IioAccelDevice : public AccelDevice {
             return make_error(ErrorKind::device, "no attribute low_noise_en");
         }
         const char* text = enabled ? "1" : "0";
-        const ssize_t rc = attr->channel
-                               ? iio_channel_attr_write(attr->channel, attr->name.c_str(), text)
-                               : iio_device_attr_write(device_, attr->name.c_str(), text);
+        const ssize_t rc = retry_while_busy([&] {
+            return attr->channel ? iio_channel_attr_write(attr->channel, attr->name.c_str(), text)
+                                 : iio_device_attr_write(device_, attr->name.c_str(), text);
+        });
         if (rc < 0) {
             return device_error(fmt::format("writing low_noise_en = {}", text), rc);
         }
@@ -153,7 +169,9 @@ class IioAccelDevice : public AccelDevice {
 
     Result<Triple> calibbias() override { return read_channels("calibbias"); }
     Result<void> set_calibbias(Axis axis, int lsb) override {
-        const int rc = iio_channel_attr_write_longlong(channels_[index(axis)], "calibbias", lsb);
+        const auto rc = retry_while_busy([&] {
+            return iio_channel_attr_write_longlong(channels_[index(axis)], "calibbias", lsb);
+        });
         if (rc < 0) {
             return device_error(fmt::format("writing calibbias {} = {}", axis_letter(axis), lsb),
                                 rc);
@@ -266,10 +284,11 @@ class IioAccelDevice : public AccelDevice {
         if (!attr) {
             return make_error(ErrorKind::device, fmt::format("no attribute {}", name));
         }
-        const ssize_t rc =
-            attr->channel
-                ? iio_channel_attr_write(attr->channel, attr->name.c_str(), chosen.c_str())
-                : iio_device_attr_write(device_, attr->name.c_str(), chosen.c_str());
+        const ssize_t rc = retry_while_busy([&] {
+            return attr->channel
+                       ? iio_channel_attr_write(attr->channel, attr->name.c_str(), chosen.c_str())
+                       : iio_device_attr_write(device_, attr->name.c_str(), chosen.c_str());
+        });
         if (rc < 0) {
             return device_error(fmt::format("writing {} = {}", name, chosen), rc);
         }
@@ -280,7 +299,9 @@ class IioAccelDevice : public AccelDevice {
         Triple out{};
         for (Axis axis : all_axes) {
             long long value = 0;
-            const int rc = iio_channel_attr_read_longlong(channels_[index(axis)], attr, &value);
+            const auto rc = retry_while_busy([&] {
+                return iio_channel_attr_read_longlong(channels_[index(axis)], attr, &value);
+            });
             if (rc < 0) {
                 return device_error(fmt::format("reading {} {}", axis_letter(axis), attr), rc);
             }
