@@ -41,7 +41,7 @@ host_packages=(
 	libiio-dev libiio-utils iiod i2c-tools
 	libcli11-dev nlohmann-json3-dev libeigen3-dev libfmt-dev
 	cmake clang-format sparse linux-source-6.1 python3-ply python3-git
-	device-tree-compiler dt-schema gcc-aarch64-linux-gnu
+	device-tree-compiler dt-schema gcc-aarch64-linux-gnu g++-aarch64-linux-gnu
 	dkms systemd udev bash-completion
 	debootstrap e2fsprogs qemu-utils
 )
