@@ -573,7 +573,7 @@ int run_cli(int argc, char** argv, const CancelToken& cancel) {
     auto* flat = app.add_subcommand(
         "flat",
         "flat method: the board lies with one face up (default +Z); measures, writes the "
-        "offsets rounded to nearest, re-measures and refines once");
+        "offsets rounded to nearest, checks the write and refines once");
     flat->add_option("--face", options.face, "face that is up: +X -X +Y -Y +Z -Z")
         ->capture_default_str();
     auto* six = app.add_subcommand(
