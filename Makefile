@@ -4,7 +4,8 @@
 KERNELS := amd64-6.1 amd64-6.12 amd64-7.3 arm64-6.1 arm64-6.12
 KERNEL ?= amd64-6.1
 SUITE ?= mainline
-CACHE := $(CURDIR)/.cache
+# MMA845X_CACHE lets several checkouts share one cache of kernels and roots.
+CACHE := $(or $(MMA845X_CACHE),$(CURDIR)/.cache)
 DEPS_STAMP := $(CACHE)/deps.stamp
 
 .PHONY: all deps need-deps modules userspace vm-test check demo lint bench check-debian13-host clean
