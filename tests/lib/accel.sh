@@ -102,7 +102,8 @@ mainline_attach() { # part [model args...]
 	[ "$MAINLINE_PROBES" -eq 1 ] || log "mma$_part: mainline's probe succeeded at attempt $MAINLINE_PROBES"
 	MAINLINE_DEV=$(iio_dev_by_name "mma$_part")
 	if [ "${MAINLINE_RPM:-on}" = on ]; then
-		echo on >"/sys/bus/i2c/devices/$MAINLINE_CLIENT/power/control" || return 1
+		echo on >"/sys/bus/i2c/devices/$MAINLINE_CLIENT/power/control" ||
+			{ not_ok "mainline's runtime PM held on" "power/control write failed"; return 1; }
 	fi
 	return 0
 }

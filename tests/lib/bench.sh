@@ -16,6 +16,20 @@ log() {
 	printf '# %s\n' "$*"
 }
 
+# plan N: the number of checks this scenario runs, as a TAP plan line, printed before
+# the first. The host fails a scenario that runs another number, so a check that a
+# failed setup or an early exit skipped is still seen. Where the count depends on the
+# part, the scenario adds it up from the parts it loads.
+plan() {
+	case $1 in
+	'' | *[!0-9]*)
+		not_ok "plan" "'$1' is not a number of checks"
+		exit 1
+		;;
+	esac
+	printf '1..%d\n' "$1"
+}
+
 ok() {
 	BENCH_PASSED=$((BENCH_PASSED + 1))
 	printf 'ok - %s\n' "$1"

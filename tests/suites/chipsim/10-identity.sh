@@ -2,6 +2,7 @@
 # and through the side-effect-free regs dump.
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/chipsim/common.inc
+plan 27
 
 # Reset default of REG (decimal) on PART: all zero except WHO_AM_I and the
 # portrait/landscape configuration (PL_CFG, PL_BF_ZCOMP, P_L_THS_REG).

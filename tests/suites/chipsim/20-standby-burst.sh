@@ -2,6 +2,7 @@
 # parts' auto-increment (normal and F_READ), burst writes, transfer counters.
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/chipsim/common.inc
+plan 40
 
 A=0x1c
 viol() { sim_counter 0 active_write_violations; }

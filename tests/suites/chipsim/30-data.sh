@@ -3,6 +3,7 @@
 # cross-axis, saturation, LNOISE's 4 g limit and the high-pass output.
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/chipsim/common.inc
+plan 38
 
 # range_check IDX ADDR PART BITS: +Z at 2/4/8 g reads counts per g on Z.
 range_check() {

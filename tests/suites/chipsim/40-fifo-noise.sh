@@ -3,6 +3,7 @@
 # standard deviation at two ODR/mode settings.
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/chipsim/common.inc
+plan 34
 
 A=0x1c
 fcnt() { echo $(($(rd $A 0x00) & 63)); }
@@ -53,13 +54,16 @@ check_eq "drained FIFO counts 0" 0 "$(rd $A 0x00)"
 check_eq "an empty FIFO reads zeros" "0 0 0" "$(drain 1)"
 
 wr $A 0x2d 0x40
+# From an empty FIFO in standby, every conversion either sits in the FIFO or has
+# overwritten one that did: samples_generated must be 32 + samples_overwritten exactly.
+sim_set 0 reset_counters 1
 check "circular mode fills" fill_and_stop 0x40 0x01
 check "circular mode kept overwriting" test "$(sim_counter 0 samples_overwritten)" -gt 0
 check_eq "INT_SOURCE shows SRC_FIFO" $((0x40)) "$(rd $A 0x0c)"
 check_eq "F_STATUS: overflow, count 32" $((0x80 | 32)) "$(rd $A 0x00)"
 check_eq "reading F_STATUS cleared SRC_FIFO" 0 "$(rd $A 0x0c)"
-gen=$(sim_counter 0 samples_generated)
-check "samples_generated counts every conversion" test "$gen" -ge 32
+check_eq "samples_generated counts every conversion: the 32 kept and each overwritten" \
+	$((32 + $(sim_counter 0 samples_overwritten))) "$(sim_counter 0 samples_generated)"
 check_eq "the 8452 has no F_SETUP" 0 "$(wr 0x1d 0x09 0x40 && rd 0x1d 0x09)"
 check_eq "the 8452 STATUS stays the data status" 0 "$(rd 0x1d 0x00)"
 

@@ -4,6 +4,7 @@
 # irq_test stands in for a driver: a oneshot threaded handler that only counts.
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/chipsim/common.inc
+plan 39
 
 A=0x1c
 c() { sim_counter 0 "$1"; }

@@ -3,6 +3,7 @@
 # made by the module (software node) or through new_device.
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/chipsim/common.inc
+plan 42
 
 A=0x1c
 setup_regs() {

@@ -2,6 +2,7 @@
 # debugfs input, and an rmmod in the middle of traffic.
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/chipsim/common.inc
+plan 36
 
 A=0x1c
 c() { sim_counter 0 "$1"; }
@@ -85,16 +86,31 @@ wr $A 0x2a 0x01
 # a reference on the model's adapter, so rmmod raced it and got EAGAIN.  An
 # rmmod with an i2c-dev file open is refused by design; what this proves is
 # that the model unloads cleanly right after traffic, still converting.
+# The reader keeps its count of bursts in a file: the wait below is on that count, not
+# on a guess of how fast a loaded guest runs, and the model must have counted each
+# burst (one I2C_RDWR call) as one transfer.
 stop=/tmp/70-faults.stop
+bursts=/tmp/70-faults.bursts
 rm -f "$stop"
+echo 0 >"$bursts"
 sim_set 0 reset_counters 1
-(while [ ! -e "$stop" ]; do burst $A 0x00 7 >/dev/null 2>&1 || break; done) &
+(
+	n=0
+	while [ ! -e "$stop" ]; do
+		burst $A 0x00 7 >/dev/null 2>&1 || break
+		n=$((n + 1))
+		echo "$n" >"$bursts"
+	done
+) &
 reader=$!
-sleep 0.5
+reader_at() { [ "$(cat "$bursts")" -ge "$1" ]; }
+check "the reader made 20 bursts" wait_for 20 reader_at 20
 touch "$stop"
 wait $reader
 rm -f "$stop"
-check "the reader burst-read the part while it converted" test "$(c transfers)" -gt 0
+check_eq "the model counted each of the reader's bursts as one transfer" \
+	"$(cat "$bursts")" "$(c transfers)"
+rm -f "$bursts"
 check "rmmod while active at 800 Hz" sim_unload
 dmesg_clean "no kernel warnings"
 bench_end

@@ -1,6 +1,7 @@
 # Debian's mma8452 binds to each simulated part and reports the part's identity and scale.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
+plan 41
 
 modprobe i2c-dev
 for part in 8451 8452 8453; do

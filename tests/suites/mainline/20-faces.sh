@@ -2,6 +2,7 @@
 # 0 g on the other two, in the part's own counts.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
+plan 55
 
 samples=16
 for part in 8451 8452 8453; do

@@ -3,6 +3,7 @@
 # (8451: 8, 4, 2; 8452: 2, 1, 1/2; 8453: 1/2, 1/4, 1/8 counts per LSB at 2/4/8 g).
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
+plan 88
 
 samples=24
 step=100 # the shift is measured between OFF_X = +step and -step

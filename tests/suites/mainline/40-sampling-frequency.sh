@@ -2,6 +2,7 @@
 # that rate, measured from the model's samples_generated counter over wall time.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
+plan 37
 
 window=2
 for part in 8451 8452 8453; do

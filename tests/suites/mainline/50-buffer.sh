@@ -2,6 +2,7 @@
 # ODR, each with the part's values; the model's INT1 line carries the interrupts.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
+plan 37
 
 samples=50
 hz=100

@@ -3,6 +3,7 @@
 # oversampling never changes. This asserts what the part does with that write.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
+plan 6
 
 samples=32
 part=8451

@@ -4,6 +4,7 @@
 # only CTRL_REG1. This asserts what the part holds after that power cycle.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
+plan 9
 
 part=8451
 MAINLINE_BOARD=switched-supplies

@@ -3,6 +3,7 @@
 # suspended and after, and says in # lines what mainline made of it.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
+plan 14
 
 part=8451
 cpg=$(part_counts_per_g "$part" 2)

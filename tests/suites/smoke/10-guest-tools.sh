@@ -1,5 +1,6 @@
 # The guest has what the contract promises: mounts, Debian modules, host tools.
 . /bench/tests/lib/bench.sh
+plan 14
 
 check "debugfs is mounted" grep -q ' /sys/kernel/debug debugfs ' /proc/mounts
 check "devtmpfs is mounted on /dev" grep -q ' /dev devtmpfs ' /proc/mounts

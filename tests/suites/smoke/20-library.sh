@@ -1,6 +1,7 @@
 # The guest library's checks really fail: each is run once the failing way in a
 # subshell and its output must be a `not ok` line.
 . /bench/tests/lib/bench.sh
+plan 30
 
 # Runs a library call in a subshell; prints its first result line (comments skipped).
 first_line() {
@@ -37,6 +38,8 @@ expect_ok "check_range passes inside" 'check_range x -5 5 -5'
 expect_not_ok "check_range fails outside" 'check_range x -5 5 5.01'
 expect_not_ok "check_range fails on text" 'check_range x -5 5 none'
 expect_not_ok "not_ok prints not ok" 'not_ok x why'
+expect_not_ok "plan refuses a count that is not a number" 'plan 3x'
+check_eq "plan prints the TAP plan line" "1..12" "$(plan 12)"
 
 # Exit statuses follow the verdict.
 (check x false) >/dev/null
