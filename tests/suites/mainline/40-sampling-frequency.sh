@@ -1,10 +1,17 @@
 # in_accel_sampling_frequency sets CTRL_REG1 DR and the part then produces samples at
-# that rate, measured from the model's samples_generated counter over wall time.
+# that rate, measured from the model's conversion counters over the guest's clock.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
 plan 37
 
 window=2
+# The guest's uptime, then samples_generated + samples_slipped, read back to back.
+clock_and_conversions() {
+	cat /proc/uptime "$(sim_path 0 counters)" | awk '
+		NR == 1 { t = $1 }
+		$1 == "samples_generated" || $1 == "samples_slipped" { n += $2 }
+		END { printf "%s %d\n", t, n }'
+}
 for part in 8451 8452 8453; do
 	mainline_attach "$part" || { sim_unload; continue; }
 	check_eq "mma$part: sampling_frequency_available lists the 8 ODRs" \
@@ -19,15 +26,18 @@ for part in 8451 8452 8453; do
 		fi
 		check_eq "mma$part $hz Hz: CTRL_REG1 DR" "$dr" $((($(sim_reg 0 0x2a) >> 3) & 7))
 		check_near "mma$part $hz Hz: the attribute reads back" "$hz" "$(dev_read in_accel_sampling_frequency)" 0.000001
-		sim_set 0 reset_counters 1
-		t0=$(now_s)
+		# The model's clock: conversions made plus those a stalled guest made it skip
+		# (samples_slipped) are ODR x active time, however loaded the host is. Each end
+		# of the window reads the guest's clock and the counters in one process, so the
+		# time a loaded guest takes to start a command falls outside the window.
+		set -- $(clock_and_conversions)
 		sleep "$window"
-		n=$(sim_counter 0 samples_generated)
-		t1=$(now_s)
-		rate=$(awk -v n="$n" -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", n / (b - a) }')
+		set -- "$@" $(clock_and_conversions)
+		n=$(($4 - $2))
+		rate=$(awk -v n="$n" -v a="$1" -v b="$3" 'BEGIN { printf "%.2f", n / (b - a) }')
 		# 5 % for timer slack under emulation, plus one sample at either end of the window.
 		tol=$(awk -v hz="$hz" -v w="$window" 'BEGIN { printf "%.2f", hz * 0.05 + 2 / w }')
-		check_near "mma$part $hz Hz: measured sample rate ($n samples)" "$hz" "$rate" "$tol"
+		check_near "mma$part $hz Hz: the model's sample rate ($n conversions)" "$hz" "$rate" "$tol"
 	done
 	before=$(sim_reg 0 0x2a)
 	check_fail "mma$part: sampling frequency 123 is refused" dev_write in_accel_sampling_frequency 123

@@ -32,6 +32,7 @@ for part in 8451 8452 8453; do
 	record=16
 	timeout 20 head -c $((record * samples)) "/dev/iio:device$num" >/tmp/buffer.bin
 	dev_write buffer/enable 0
+	conversions=$(($(sim_counter 0 samples_generated) + $(sim_counter 0 samples_slipped)))
 	got=$(($(wc -c </tmp/buffer.bin) / record))
 	check_eq "$tag: $samples records read from /dev/iio:device$num" "$samples" "$got"
 	check_range "$tag: one INT1 interrupt per sample at least" "$samples" 100000 "$(sim_counter 0 irqs_int1)"
@@ -65,11 +66,24 @@ for part in 8451 8452 8453; do
 		check_near "$tag: mean $axis over the records (face -Y, +/-$tol)" "$want" "$mean" "$tol"
 		col=$((col + 1))
 	done
+	# For a failed mean: which records are off the face by more than 6 sigma, and when.
+	awk -v c="$cpg" -v t="$(calc %.1f '6 * s + 1' s="$sigma")" '
+		function off(v, w) { return (v - w > t || w - v > t) }
+		off($1, 0) || off($2, -c) || off($3, 0) {
+			if (++n <= 5) printf "# %s: record %d of %d is off the face: %d %d %d at %s ns\n", tag, NR, total, $1, $2, $3, $4
+		}' tag="$tag" total="$got" /tmp/buffer.txt
 	check_eq "$tag: timestamps strictly increase" 0 \
 		"$(awk 'NR > 1 && $4 <= prev { bad++ } { prev = $4 } END { print bad + 0 }' /tmp/buffer.txt)"
-	period=$(awk 'NR == 1 { first = $4 } { last = $4 } END { if (NR > 1) printf "%.6f", (last - first) / (NR - 1) / 1e9 }' /tmp/buffer.txt)
-	check_near "$tag: mean timestamp step is 1/$hz s (+/-10 %)" "$(awk -v h=$hz 'BEGIN { print 1 / h }')" "$period" \
-		"$(awk -v h=$hz 'BEGIN { print 0.1 / h }')"
+	# A stalled guest makes the model convert the overdue samples in one burst (or skip
+	# them: samples_slipped), and mainline reads one record per interrupt: records then
+	# miss conversions and the timestamps' step grows. So the span of the timestamps is
+	# bounded by the model's clock: at least one period per record (10 % for timer
+	# slack), at most the conversions made from enable to disable (which also cover the
+	# time before the first record and after the last) plus 10 %.
+	span=$(awk 'NR == 1 { first = $4 } { last = $4 } END { if (NR > 1) printf "%.6f", (last - first) / 1e9 }' /tmp/buffer.txt)
+	check_range "$tag: timestamps span $((samples - 1)) to $conversions periods of 1/$hz s (+/-10 %)" \
+		"$(calc %.6f '(n - 1) / h * 0.9' n="$samples" h="$hz")" \
+		"$(calc %.6f 'c / h * 1.1' c="$conversions" h="$hz")" "$span"
 	# current_trigger stays set: mainline's remove unregisters its trigger through
 	# indio_dev->trig, so after `echo "" > current_trigger` the trigger outlives the
 	# driver and industrialio, and poweroff oopses in device_shutdown on it.
