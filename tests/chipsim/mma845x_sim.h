@@ -234,7 +234,7 @@ struct sim_part {
 	char client_name[32];
 	struct software_node swnode;
 	char swnode_name[24];
-	struct property_entry props[4];
+	struct property_entry props[6];
 	const char *irq_names[SIM_PINS];
 	bool swnode_registered;
 	struct regulator_desc rdesc[2];

@@ -231,9 +231,51 @@ static const struct irq_domain_ops sim_irq_domain_ops = {
 	.xlate = irq_domain_xlate_twocell,
 };
 
+/* The trigger type firmware gives the lines in parameter mode (a DT says its own). */
+static char *irq_type;
+module_param(irq_type, charp, 0444);
+MODULE_PARM_DESC(irq_type, "parameter mode: level-low (default), level-high, edge-rising, edge-falling or none");
+
+static int sim_irq_param_type(unsigned int *type)
+{
+	static const struct {
+		const char *name;
+		unsigned int type;
+	} types[] = {
+		{ "level-low", IRQ_TYPE_LEVEL_LOW },
+		{ "level-high", IRQ_TYPE_LEVEL_HIGH },
+		{ "edge-rising", IRQ_TYPE_EDGE_RISING },
+		{ "edge-falling", IRQ_TYPE_EDGE_FALLING },
+		{ "none", IRQ_TYPE_NONE },
+	};
+	unsigned int i;
+
+	*type = IRQ_TYPE_LEVEL_LOW;
+	if (!irq_type)
+		return 0;
+	for (i = 0; i < ARRAY_SIZE(types); i++) {
+		if (!strcmp(irq_type, types[i].name)) {
+			*type = types[i].type;
+			return 0;
+		}
+	}
+	pr_err("mma845x_sim: irq_type '%s' is not level-low, level-high, edge-rising, edge-falling or none\n",
+	       irq_type);
+	return -EINVAL;
+}
+
 int sim_irq_setup(struct sim_bus *bus)
 {
-	unsigned int p, i;
+	unsigned int p, i, type;
+	int ret;
+
+	if (bus->from_dt && irq_type) {
+		pr_err("mma845x_sim: irq_type must stay unset with a device tree: its interrupts give the type\n");
+		return -EINVAL;
+	}
+	ret = sim_irq_param_type(&type);
+	if (ret)
+		return ret;
 
 	init_irq_work(&bus->irq_work, sim_irq_work_fn);
 	/* Parameters wire part p's pins to lines 2p and 2p + 1; a device tree says. */
@@ -266,8 +308,13 @@ int sim_irq_setup(struct sim_bus *bus)
 			if (!virq)
 				return -ENOMEM;
 			pin->virq = virq;
-			/* the part resets to IPOL = 0: active low */
-			irq_set_irq_type(virq, IRQ_TYPE_LEVEL_LOW);
+			/*
+			 * The type firmware states for the line (the part resets
+			 * to IPOL = 0, active low; a DT's mapping sets its own
+			 * later); none leaves it to the driver's request.
+			 */
+			if (type != IRQ_TYPE_NONE)
+				irq_set_irq_type(virq, type);
 		}
 	}
 	return 0;

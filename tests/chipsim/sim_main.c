@@ -87,6 +87,23 @@ int sim_nak_errno = ENXIO;
 module_param_named(nak_errno, sim_nak_errno, int, 0444);
 MODULE_PARM_DESC(nak_errno, "errno of a NAK: 6 (ENXIO, default) or 5 (EIO, as some adapters report it)");
 
+/*
+ * An adapter that offers only SMBus transfers, as many SoC controllers do:
+ * nothing longer than an SMBus I2C-block transfer (one register byte and at
+ * most 32 data bytes) gets through.
+ */
+static bool smbus_only;
+module_param(smbus_only, bool, 0444);
+MODULE_PARM_DESC(smbus_only, "1: the adapter offers only SMBus byte, word and I2C-block transfers");
+
+static bool drive_open_drain;
+module_param(drive_open_drain, bool, 0444);
+MODULE_PARM_DESC(drive_open_drain, "give every instantiated client the drive-open-drain property");
+
+static bool wakeup_source;
+module_param(wakeup_source, bool, 0444);
+MODULE_PARM_DESC(wakeup_source, "give every instantiated client the wakeup-source property");
+
 static struct sim_bus *sim_bus;
 
 static struct sim_part *sim_find_part(struct sim_bus *bus, u16 addr)
@@ -180,6 +197,9 @@ static int sim_xfer(struct i2c_adapter *adap, struct i2c_msg *msgs, int num)
 	ret = sim_fault_gate(part);
 	if (ret)
 		return ret;
+	for (i = 0; smbus_only && i < num; i++)
+		if (num > 2 || msgs[i].len > I2C_SMBUS_BLOCK_MAX + 1)
+			return -EOPNOTSUPP;
 	for (i = 0; i < num; i++) {
 		part = sim_find_part(bus, msgs[i].addr);
 		if (!part)
@@ -193,6 +213,9 @@ static int sim_xfer(struct i2c_adapter *adap, struct i2c_msg *msgs, int num)
 
 static u32 sim_functionality(struct i2c_adapter *adap)
 {
+	if (smbus_only)
+		return I2C_FUNC_SMBUS_QUICK | I2C_FUNC_SMBUS_BYTE | I2C_FUNC_SMBUS_BYTE_DATA |
+		       I2C_FUNC_SMBUS_WORD_DATA | I2C_FUNC_SMBUS_I2C_BLOCK;
 	return I2C_FUNC_I2C | I2C_FUNC_SMBUS_EMUL;
 }
 
@@ -338,6 +361,10 @@ static int sim_add_client(struct sim_bus *bus, struct sim_part *part)
 								   SIM_MATRIX_LEN);
 	if (label)
 		part->props[n++] = PROPERTY_ENTRY_STRING("label", label);
+	if (drive_open_drain)
+		part->props[n++] = PROPERTY_ENTRY_BOOL("drive-open-drain");
+	if (wakeup_source)
+		part->props[n++] = PROPERTY_ENTRY_BOOL("wakeup-source");
 	snprintf(part->swnode_name, sizeof(part->swnode_name), "mma845x-sim.%u",
 		 part->index);
 	part->swnode.name = part->swnode_name;
@@ -456,7 +483,8 @@ const struct sim_part_info *sim_info_by_compatible(const struct device_node *np)
 bool sim_params_describe_parts(void)
 {
 	return n_parts || n_addrs || n_int_pins || n_client_names ||
-	       n_mount_matrix || label || !instantiate;
+	       n_mount_matrix || label || !instantiate ||
+	       drive_open_drain || wakeup_source;
 }
 
 u64 sim_load_seed(void)
@@ -534,7 +562,7 @@ static int __init sim_init(void)
 
 	if (sim_of_board_present()) {
 		if (sim_params_describe_parts()) {
-			pr_err("mma845x_sim: the device tree describes the parts; parts, addrs, int_pins, instantiate, client_names, mount_matrix and label must stay unset\n");
+			pr_err("mma845x_sim: the device tree describes the parts; parts, addrs, int_pins, instantiate, client_names, mount_matrix, label, drive_open_drain and wakeup_source must stay unset\n");
 			return -EINVAL;
 		}
 		if (sim_nak_errno != ENXIO && sim_nak_errno != EIO) {
