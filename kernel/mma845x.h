@@ -9,6 +9,7 @@
 #include <linux/types.h>
 
 struct device;
+struct iio_chan_spec;
 struct regmap;
 struct regmap_config;
 
@@ -16,17 +17,23 @@ struct regmap_config;
  * struct mma845x_chip_info - what differs between the parts
  * @name:		part name, also the IIO device name
  * @who_am_i:		expected content of WHO_AM_I
- * @resolution:		significant bits in each OUT_x sample
  * @has_fifo:		the part has the 32-sample FIFO (F_SETUP)
- * @has_hpf_data:	HPF_OUT may route high-pass data to the outputs
+ * @channels:		IIO channels at the part's resolution, with its events
+ * @num_channels:	number of @channels
+ * @channels_noirq:	the same without events, for a part with no interrupt line
+ * @num_channels_noirq:	number of @channels_noirq
+ * @scales:		m/s^2 per count (integer, nano) at 2, 4 and 8 g
  * @regmap_config:	register map, which differs where the FIFO registers are
  */
 struct mma845x_chip_info {
 	const char *name;
 	u8 who_am_i;
-	u8 resolution;
 	bool has_fifo;
-	bool has_hpf_data;
+	const struct iio_chan_spec *channels;
+	unsigned int num_channels;
+	const struct iio_chan_spec *channels_noirq;
+	unsigned int num_channels_noirq;
+	const int (*scales)[2];
 	const struct regmap_config *regmap_config;
 };
 

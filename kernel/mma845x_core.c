@@ -25,6 +25,7 @@
 #include <linux/regulator/consumer.h>
 #include <linux/string.h>
 #include <linux/units.h>
+#include <linux/workqueue.h>
 
 #include <linux/iio/buffer.h>
 #include <linux/iio/events.h>
@@ -111,6 +112,9 @@
 #define MMA845X_AUTOSUSPEND_MS		2000
 #define MMA845X_RESET_POLLS		20
 #define MMA845X_BOOT_US			1000
+#define MMA845X_WATCH_MS		500
+/* Rounds of an edge interrupt's handler before it leaves a source to the next edge. */
+#define MMA845X_EDGE_ROUNDS		8
 
 enum mma845x_mods {
 	MMA845X_MODS_NORMAL,
@@ -136,7 +140,7 @@ enum mma845x_event {
 /* Output data rates, indexed by CTRL_REG1 DR, as integer Hz + micro Hz. */
 static const int mma845x_odr[8][2] = {
 	{ 800, 0 }, { 400, 0 }, { 200, 0 }, { 100, 0 },
-	{ 50, 0 }, { 12, 500000 }, { 6, 250000 }, { 1, 560000 },
+	{ 50, 0 }, { 12, 500000 }, { 6, 250000 }, { 1, 562500 },
 };
 
 static const unsigned int mma845x_odr_period_us[8] = {
@@ -226,6 +230,14 @@ struct mma845x_data {
 	struct iio_mount_matrix orientation;
 	struct iio_trigger *drdy_trig;
 	int irq;
+	/* The line is shared (open drain, wired-OR): every interrupt reads INT_SOURCE. */
+	bool irq_shared;
+	/* Edge triggered: a source still asserted after handling makes no new edge. */
+	bool irq_edge;
+	/* System sleep with the events armed as a wake-up source. */
+	bool wake_armed;
+	/* CTRL_REG4's data sources, masked while the system sleeps on a wake-up. */
+	unsigned int sleep_int_data;
 	/*
 	 * Serialises every configuration change with its standby/active cycle,
 	 * runtime power transitions, raw reads and FIFO drains, so that no
@@ -238,7 +250,15 @@ struct mma845x_data {
 	bool powered;
 	bool drdy_on;
 	bool fifo_on;
+	/* Looks for a lost configuration while nothing but interrupts reads the part. */
+	struct delayed_work watch;
 	unsigned int watermark;
+	/*
+	 * Debounce periods of the transient and the freefall/motion detectors
+	 * in microseconds, as last written: the counts follow a rate or mode
+	 * change so that the periods stay the same in seconds.
+	 */
+	unsigned int period_us[2];
 	/* Times the part reported samples overwritten before they were read. */
 	unsigned int overruns;
 	unsigned long events_on;
@@ -246,8 +266,14 @@ struct mma845x_data {
 	s64 fifo_last_ts;
 	/* When a raw read last found a new sample. */
 	u64 last_sample_ns;
-	int os_avail[4];
-	int hpf_avail[8];
+	/*
+	 * What the *_available attributes show, for every rate (and mode), built
+	 * at probe and never written again: read_avail hands out pointers into
+	 * them that the IIO core reads after the driver returned.
+	 */
+	int os_avail[ARRAY_SIZE(mma845x_odr)][ARRAY_SIZE(mma845x_os_ratio)];
+	int os_avail_len[ARRAY_SIZE(mma845x_odr)];
+	int hpf_avail[ARRAY_SIZE(mma845x_os_ratio)][ARRAY_SIZE(mma845x_odr)][8];
 	struct {
 		__be16 axes[3];
 		aligned_s64 ts;
@@ -663,8 +689,10 @@ static int mma845x_read_sample(struct mma845x_data *data, __be16 axes[3])
 /*
  * A part that stops producing data while the driver believes it active has
  * most likely lost power behind the driver's back: check and replay the cache.
+ * Returns 1 when it did, 0 when the part has its configuration. Caller holds
+ * data->lock.
  */
-static int mma845x_check_lost_state(struct mma845x_data *data)
+static int mma845x_replay_if_lost(struct mma845x_data *data)
 {
 	unsigned int hw_ctrl1, cached_ctrl1;
 	int ret;
@@ -678,11 +706,38 @@ static int mma845x_check_lost_state(struct mma845x_data *data)
 	if (ret)
 		return ret;
 	if (hw_ctrl1 == cached_ctrl1)
-		return -ETIMEDOUT;	/* configured, yet no data: report the wait */
+		return 0;
 
 	dev_warn(data->dev, "part lost its configuration (CTRL_REG1 0x%02x, expected 0x%02x), restoring\n",
 		 hw_ctrl1, cached_ctrl1);
-	return mma845x_resync(data);
+	/* The FIFO starts again empty: its first batch says nothing about the clock. */
+	data->fifo_last_ts = 0;
+	ret = mma845x_resync(data);
+	return ret ?: 1;
+}
+
+/*
+ * A running buffer or an armed event reads no raw value, and a part that lost
+ * power raises no interrupt any more: while one of them holds the part
+ * measuring, compare its CTRL_REG1 with the cache every MMA845X_WATCH_MS.
+ */
+static void mma845x_watch(struct work_struct *work)
+{
+	struct mma845x_data *data = container_of(to_delayed_work(work), struct mma845x_data,
+						 watch);
+	int ret = 0;
+
+	mutex_lock(&data->lock);
+	if (data->powered && (data->fifo_on || data->drdy_on || data->events_on)) {
+		ret = mma845x_recover(data);
+		if (!ret)
+			ret = mma845x_replay_if_lost(data);
+	}
+	if (ret < 0)
+		dev_dbg(data->dev, "configuration check failed: %d\n", ret);
+	if (data->powered)
+		schedule_delayed_work(&data->watch, msecs_to_jiffies(MMA845X_WATCH_MS));
+	mutex_unlock(&data->lock);
 }
 
 static int mma845x_read_axis(struct mma845x_data *data, const struct iio_chan_spec *chan,
@@ -700,8 +755,11 @@ static int mma845x_read_axis(struct mma845x_data *data, const struct iio_chan_sp
 	if (!ret)
 		ret = mma845x_read_sample(data, axes);
 	if (ret == -ENODATA) {
-		ret = mma845x_check_lost_state(data);
+		ret = mma845x_replay_if_lost(data);
+		/* configured, yet no data: report the wait */
 		if (!ret)
+			ret = -ETIMEDOUT;
+		else if (ret > 0)
 			ret = mma845x_read_sample(data, axes);
 		if (ret == -ENODATA)
 			ret = -ETIMEDOUT;
@@ -782,54 +840,50 @@ static int mma845x_read_raw(struct iio_dev *indio_dev, const struct iio_chan_spe
 	}
 }
 
-/* The distinct ratios the current rate offers, so the list reads without repeats. */
-static int mma845x_build_os_avail(struct mma845x_data *data, int *count)
+/*
+ * Per rate, the distinct ratios the modes offer (so the list reads without
+ * repeats), and per rate and mode the four cut-offs as integer + micro Hz.
+ */
+static void mma845x_build_avail(struct mma845x_data *data)
 {
-	unsigned int dr, mods, m, i, n = 0;
-	int ret;
+	unsigned int dr, m, i, n, sel;
 
-	ret = mma845x_rate_mode(data, &dr, &mods);
-	if (ret)
-		return ret;
-	for (m = 0; m < ARRAY_SIZE(mma845x_os_ratio); m++) {
-		int ratio = mma845x_os_ratio[m][dr];
+	for (dr = 0; dr < ARRAY_SIZE(mma845x_odr); dr++) {
+		for (m = 0, n = 0; m < ARRAY_SIZE(mma845x_os_ratio); m++) {
+			int ratio = mma845x_os_ratio[m][dr];
 
-		for (i = 0; i < n; i++)
-			if (data->os_avail[i] == ratio)
-				break;
-		if (i == n)
-			data->os_avail[n++] = ratio;
+			for (i = 0; i < n; i++)
+				if (data->os_avail[dr][i] == ratio)
+					break;
+			if (i == n)
+				data->os_avail[dr][n++] = ratio;
+			for (sel = 0; sel < 4; sel++) {
+				data->hpf_avail[m][dr][2 * sel] =
+					mma845x_hpf_uhz[m][dr][sel] / MICRO;
+				data->hpf_avail[m][dr][2 * sel + 1] =
+					mma845x_hpf_uhz[m][dr][sel] % MICRO;
+			}
+		}
+		data->os_avail_len[dr] = n;
 	}
-	*count = n;
-	return 0;
-}
-
-static int mma845x_build_hpf_avail(struct mma845x_data *data)
-{
-	unsigned int dr, mods, sel;
-	int ret;
-
-	ret = mma845x_rate_mode(data, &dr, &mods);
-	if (ret)
-		return ret;
-	for (sel = 0; sel < 4; sel++) {
-		data->hpf_avail[2 * sel] = mma845x_hpf_uhz[mods][dr][sel] / MICRO;
-		data->hpf_avail[2 * sel + 1] = mma845x_hpf_uhz[mods][dr][sel] % MICRO;
-	}
-	return 0;
 }
 
 static int mma845x_read_avail(struct iio_dev *indio_dev, const struct iio_chan_spec *chan,
 			      const int **vals, int *type, int *length, long mask)
 {
 	struct mma845x_data *data = iio_priv(indio_dev);
+	unsigned int dr, mods, lnoise;
 	int ret;
 
 	switch (mask) {
 	case IIO_CHAN_INFO_SCALE:
+		ret = mma845x_field(data, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_LNOISE, &lnoise);
+		if (ret)
+			return ret;
+		/* Low-noise mode limits the full scale to 4 g. */
 		*vals = (const int *)data->scales;
 		*type = IIO_VAL_INT_PLUS_NANO;
-		*length = 3 * 2;
+		*length = (lnoise ? MMA845X_FS_8G : MMA845X_FS_8G + 1) * 2;
 		return IIO_AVAIL_LIST;
 	case IIO_CHAN_INFO_CALIBBIAS:
 		*vals = mma845x_calibbias_range;
@@ -841,23 +895,20 @@ static int mma845x_read_avail(struct iio_dev *indio_dev, const struct iio_chan_s
 		*length = ARRAY_SIZE(mma845x_odr) * 2;
 		return IIO_AVAIL_LIST;
 	case IIO_CHAN_INFO_OVERSAMPLING_RATIO:
-		mutex_lock(&data->lock);
-		ret = mma845x_build_os_avail(data, length);
-		mutex_unlock(&data->lock);
+		ret = mma845x_rate_mode(data, &dr, &mods);
 		if (ret)
 			return ret;
-		*vals = data->os_avail;
+		*vals = data->os_avail[dr];
 		*type = IIO_VAL_INT;
+		*length = data->os_avail_len[dr];
 		return IIO_AVAIL_LIST;
 	case IIO_CHAN_INFO_HIGH_PASS_FILTER_3DB_FREQUENCY:
-		mutex_lock(&data->lock);
-		ret = mma845x_build_hpf_avail(data);
-		mutex_unlock(&data->lock);
+		ret = mma845x_rate_mode(data, &dr, &mods);
 		if (ret)
 			return ret;
-		*vals = data->hpf_avail;
+		*vals = data->hpf_avail[mods][dr];
 		*type = IIO_VAL_INT_PLUS_MICRO;
-		*length = ARRAY_SIZE(data->hpf_avail);
+		*length = ARRAY_SIZE(data->hpf_avail[mods][dr]);
 		return IIO_AVAIL_LIST;
 	default:
 		return -EINVAL;
@@ -898,12 +949,34 @@ static int mma845x_write_scale(struct mma845x_data *data, int val, int val2)
 	ret = mma845x_field(data, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_LNOISE, &lnoise);
 	if (ret)
 		return ret;
-	if (lnoise && fs == MMA845X_FS_8G) {
-		dev_err(data->dev, "8 g full scale refused: low-noise mode limits it to 4 g\n");
+	/* Low-noise mode limits the full scale to 4 g. */
+	if (lnoise && fs == MMA845X_FS_8G)
 		return -EINVAL;
-	}
 	return mma845x_update_one(data, MMA845X_XYZ_DATA_CFG, MMA845X_XYZ_DATA_CFG_FS,
 				  FIELD_PREP(MMA845X_XYZ_DATA_CFG_FS, fs));
+}
+
+/* The debounce count closest to @us at a rate and mode, at most what the count holds. */
+static unsigned int mma845x_period_count(unsigned int us, unsigned int dr, unsigned int mods)
+{
+	return min_t(unsigned int, DIV_ROUND_CLOSEST(us, mma845x_debounce_step_us[mods][dr]),
+		     MMA845X_COUNT_MAX);
+}
+
+/* A new rate or mode, with the event periods carried over in seconds. */
+static int mma845x_set_rate_mode(struct mma845x_data *data, unsigned int dr, unsigned int mods)
+{
+	const struct mma845x_reg_update updates[] = {
+		{ MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_DR, FIELD_PREP(MMA845X_CTRL_REG1_DR, dr) },
+		{ MMA845X_CTRL_REG2, MMA845X_CTRL_REG2_MODS,
+		  FIELD_PREP(MMA845X_CTRL_REG2_MODS, mods) },
+		{ MMA845X_TRANSIENT_COUNT, 0xff,
+		  mma845x_period_count(data->period_us[0], dr, mods) },
+		{ MMA845X_FF_MT_COUNT, 0xff,
+		  mma845x_period_count(data->period_us[1], dr, mods) },
+	};
+
+	return mma845x_update_config(data, updates, ARRAY_SIZE(updates));
 }
 
 static int mma845x_write_os_ratio(struct mma845x_data *data, int val)
@@ -922,14 +995,13 @@ static int mma845x_write_os_ratio(struct mma845x_data *data, int val)
 			break;
 	if (m == ARRAY_SIZE(mma845x_os_ratio))
 		return -EINVAL;
-	return mma845x_update_one(data, MMA845X_CTRL_REG2, MMA845X_CTRL_REG2_MODS,
-				  FIELD_PREP(MMA845X_CTRL_REG2_MODS, m));
+	return mma845x_set_rate_mode(data, dr, m);
 }
 
 static int mma845x_write_raw_locked(struct mma845x_data *data, const struct iio_chan_spec *chan,
 				    int val, int val2, long mask)
 {
-	unsigned int i, sel;
+	unsigned int i, sel, dr, mods;
 	int ret;
 
 	switch (mask) {
@@ -945,8 +1017,10 @@ static int mma845x_write_raw_locked(struct mma845x_data *data, const struct iio_
 				break;
 		if (i == ARRAY_SIZE(mma845x_odr))
 			return -EINVAL;
-		return mma845x_update_one(data, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_DR,
-					  FIELD_PREP(MMA845X_CTRL_REG1_DR, i));
+		ret = mma845x_rate_mode(data, &dr, &mods);
+		if (ret)
+			return ret;
+		return mma845x_set_rate_mode(data, i, mods);
 	case IIO_CHAN_INFO_OVERSAMPLING_RATIO:
 		if (val2)
 			return -EINVAL;
@@ -1030,27 +1104,11 @@ static int mma845x_get_power_mode(struct iio_dev *indio_dev, const struct iio_ch
 	return ret ?: mods;
 }
 
-static int mma845x_set_power_mode(struct iio_dev *indio_dev, const struct iio_chan_spec *chan,
-				  unsigned int mode)
-{
-	struct mma845x_data *data = iio_priv(indio_dev);
-	int ret;
-
-	if (!iio_device_claim_direct(indio_dev))
-		return -EBUSY;
-	mutex_lock(&data->lock);
-	ret = mma845x_update_one(data, MMA845X_CTRL_REG2, MMA845X_CTRL_REG2_MODS,
-				 FIELD_PREP(MMA845X_CTRL_REG2_MODS, mode));
-	mutex_unlock(&data->lock);
-	iio_device_release_direct(indio_dev);
-	return ret;
-}
-
+/* Read only: the mode is the one in_accel_oversampling_ratio selected. */
 static const struct iio_enum mma845x_power_mode_enum = {
 	.items = mma845x_power_modes,
 	.num_items = ARRAY_SIZE(mma845x_power_modes),
 	.get = mma845x_get_power_mode,
-	.set = mma845x_set_power_mode,
 };
 
 static ssize_t mma845x_low_noise_show(struct iio_dev *indio_dev, uintptr_t private,
@@ -1083,10 +1141,9 @@ static ssize_t mma845x_low_noise_store(struct iio_dev *indio_dev, uintptr_t priv
 		return -EBUSY;
 	mutex_lock(&data->lock);
 	ret = mma845x_field(data, MMA845X_XYZ_DATA_CFG, MMA845X_XYZ_DATA_CFG_FS, &fs);
-	if (!ret && enable && fs == MMA845X_FS_8G) {
-		dev_err(data->dev, "low-noise mode refused: it needs a full scale of 4 g or less\n");
+	/* Low-noise mode needs a full scale of 4 g or less. */
+	if (!ret && enable && fs == MMA845X_FS_8G)
 		ret = -EINVAL;
-	}
 	if (!ret)
 		ret = mma845x_update_one(data, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_LNOISE,
 					 enable ? MMA845X_CTRL_REG1_LNOISE : 0);
@@ -1097,7 +1154,12 @@ static ssize_t mma845x_low_noise_store(struct iio_dev *indio_dev, uintptr_t priv
 
 static const struct iio_chan_spec_ext_info mma845x_ext_info[] = {
 	IIO_MOUNT_MATRIX(IIO_SHARED_BY_TYPE, mma845x_get_mount_matrix),
-	IIO_ENUM("power_mode", IIO_SHARED_BY_TYPE, &mma845x_power_mode_enum),
+	{
+		.name = "power_mode",
+		.shared = IIO_SHARED_BY_TYPE,
+		.read = iio_enum_read,
+		.private = (uintptr_t)&mma845x_power_mode_enum,
+	},
 	IIO_ENUM_AVAILABLE("power_mode", IIO_SHARED_BY_TYPE, &mma845x_power_mode_enum),
 	{
 		.name = "low_noise_en",
@@ -1170,43 +1232,42 @@ static int mma845x_write_event_config(struct iio_dev *indio_dev, const struct ii
 {
 	struct mma845x_data *data = iio_priv(indio_dev);
 	int bit = mma845x_event_bit(chan, type, dir);
-	unsigned long events;
-	int ret = 0;
+	unsigned long old, events;
+	unsigned int puts = 1;
+	int ret;
 
 	if (bit < 0)
 		return bit;
 
+	/*
+	 * An armed detector needs the part measuring, so a non-empty event set
+	 * holds one runtime PM reference. It is taken before the lock, and the
+	 * set is computed and applied under the lock in one go, so that two
+	 * enables at once can neither lose one another nor both keep one.
+	 */
+	ret = pm_runtime_resume_and_get(data->dev);
+	if (ret)
+		return ret;
+
 	mutex_lock(&data->lock);
-	events = data->events_on;
-	if (state)
-		events |= BIT(bit);
-	else
-		events &= ~BIT(bit);
-	if (events == data->events_on)
-		goto out;
+	old = data->events_on;
+	events = state ? old | BIT(bit) : old & ~BIT(bit);
 	/* Freefall and motion share one detector. */
-	if ((events & BIT(MMA845X_EV_FREEFALL)) && (events & MMA845X_EV_MOTION_ALL)) {
+	if ((events & BIT(MMA845X_EV_FREEFALL)) && (events & MMA845X_EV_MOTION_ALL))
 		ret = -EBUSY;
-		goto out;
-	}
-	/* An armed detector needs the part measuring: hold it out of runtime suspend. */
-	if (!data->events_on) {
-		mutex_unlock(&data->lock);
-		ret = pm_runtime_resume_and_get(data->dev);
-		mutex_lock(&data->lock);
-		if (ret)
-			goto out;
-	}
-	ret = mma845x_apply_events(data, events);
+	else if (events != old)
+		ret = mma845x_apply_events(data, events);
 	if (!ret)
-		swap(events, data->events_on);
-	/* events now holds the set that is no longer in force. */
-	if (!data->events_on && events) {
-		pm_runtime_mark_last_busy(data->dev);
-		pm_runtime_put_autosuspend(data->dev);
-	}
-out:
+		data->events_on = events;
+	if (!old && data->events_on)
+		puts = 0;	/* the set keeps this reference */
+	else if (old && !data->events_on)
+		puts = 2;	/* and the one the set kept */
 	mutex_unlock(&data->lock);
+
+	pm_runtime_mark_last_busy(data->dev);
+	while (puts--)
+		pm_runtime_put_autosuspend(data->dev);
 	return ret;
 }
 
@@ -1264,7 +1325,7 @@ static int mma845x_read_event_value(struct iio_dev *indio_dev, const struct iio_
 static int mma845x_write_event_value_locked(struct mma845x_data *data, bool transient,
 					    enum iio_event_info info, int val, int val2)
 {
-	unsigned int dr, mods, sel, step, count;
+	unsigned int dr, mods, sel, step, count, us;
 	int ret;
 
 	ret = mma845x_rate_mode(data, &dr, &mods);
@@ -1280,12 +1341,16 @@ static int mma845x_write_event_value_locked(struct mma845x_data *data, bool tran
 	case IIO_EV_INFO_PERIOD:
 		if (val < 0 || val2 < 0 || val > 1000)
 			return -EINVAL;
+		us = (unsigned int)val * MICRO + val2;
 		step = mma845x_debounce_step_us[mods][dr];
-		count = DIV_ROUND_CLOSEST((unsigned int)val * MICRO + val2, step);
+		count = DIV_ROUND_CLOSEST(us, step);
 		if (count > MMA845X_COUNT_MAX)
 			return -EINVAL;
-		return mma845x_update_one(data, transient ? MMA845X_TRANSIENT_COUNT :
-					  MMA845X_FF_MT_COUNT, 0xff, count);
+		ret = mma845x_update_one(data, transient ? MMA845X_TRANSIENT_COUNT :
+					 MMA845X_FF_MT_COUNT, 0xff, count);
+		if (!ret)
+			data->period_us[transient ? 0 : 1] = us;
+		return ret;
 	case IIO_EV_INFO_HIGH_PASS_FILTER_3DB:
 		if (!transient)
 			return -EINVAL;
@@ -1369,13 +1434,39 @@ static void mma845x_count_overrun(struct mma845x_data *data, const char *what)
 }
 
 /*
- * Drains the FIFO in one burst and spreads the batch's timestamps back from
- * the read at the measured sample period. Caller holds data->lock.
+ * Reads @count samples from the FIFO. A read that ends inside a sample leaves
+ * that sample in the FIFO, so a bus that splits long reads (SMBus I2C-block
+ * transfers carry 32 bytes) is given whole samples at a time.
+ */
+static int mma845x_fifo_read(struct mma845x_data *data, unsigned int count)
+{
+	size_t max = regmap_get_raw_read_max(data->regmap);
+	unsigned int chunk = MMA845X_FIFO_DEPTH, done, n;
+	int ret;
+
+	if (max)
+		chunk = clamp_t(size_t, max / MMA845X_SAMPLE_BYTES, 1, MMA845X_FIFO_DEPTH);
+	for (done = 0; done < count; done += n) {
+		n = min(count - done, chunk);
+		ret = regmap_noinc_read(data->regmap, MMA845X_OUT_X_MSB,
+					&data->fifo_buf[done * MMA845X_SAMPLE_BYTES],
+					n * MMA845X_SAMPLE_BYTES);
+		if (ret)
+			return ret;
+	}
+	return 0;
+}
+
+/*
+ * Drains up to @max samples, the oldest first, and spreads their timestamps
+ * at the measured sample period back from the newest sample the FIFO holds,
+ * which was taken about now: a flush that takes fewer than F_CNT samples
+ * stamps them as old as they are. Caller holds data->lock.
  */
 static int mma845x_fifo_drain(struct iio_dev *indio_dev, unsigned int max)
 {
 	struct mma845x_data *data = iio_priv(indio_dev);
-	unsigned int fstatus, count, dr, i;
+	unsigned int fstatus, fill, count, dr, i;
 	s64 now, period, nominal;
 	int ret;
 
@@ -1385,13 +1476,12 @@ static int mma845x_fifo_drain(struct iio_dev *indio_dev, unsigned int max)
 	now = iio_get_time_ns(indio_dev);
 	if (fstatus & MMA845X_F_STATUS_OVF)
 		mma845x_count_overrun(data, "FIFO overflow");
-	count = min(fstatus & MMA845X_F_STATUS_CNT, max);
+	fill = min_t(unsigned int, fstatus & MMA845X_F_STATUS_CNT, MMA845X_FIFO_DEPTH);
+	count = min(fill, max);
 	if (!count)
 		return 0;
-	count = min_t(unsigned int, count, MMA845X_FIFO_DEPTH);
 
-	ret = regmap_noinc_read(data->regmap, MMA845X_OUT_X_MSB, data->fifo_buf,
-				count * MMA845X_SAMPLE_BYTES);
+	ret = mma845x_fifo_read(data, count);
 	if (ret)
 		return ret;
 
@@ -1401,22 +1491,23 @@ static int mma845x_fifo_drain(struct iio_dev *indio_dev, unsigned int max)
 	nominal = (s64)mma845x_odr_period_us[dr] * NSEC_PER_USEC;
 	period = nominal;
 	if (data->fifo_last_ts) {
-		s64 measured = div_s64(now - data->fifo_last_ts, count);
+		/* @fill samples were taken since the last one pushed. */
+		s64 measured = div_s64(now - data->fifo_last_ts, fill);
 
 		/* A batch that waited on a delayed interrupt says nothing about the clock. */
 		if (measured > nominal - nominal / 4 && measured < nominal + nominal / 4)
 			period = measured;
 		/* A burst after a stall must still start after the last batch ended. */
-		if (now - (s64)(count - 1) * period <= data->fifo_last_ts)
+		if (now - (s64)(fill - 1) * period <= data->fifo_last_ts)
 			period = measured;
 	}
 	for (i = 0; i < count; i++) {
 		memcpy(data->scan.axes, &data->fifo_buf[i * MMA845X_SAMPLE_BYTES],
 		       MMA845X_SAMPLE_BYTES);
 		iio_push_to_buffers_with_ts(indio_dev, &data->scan, sizeof(data->scan),
-					    now - (s64)(count - 1 - i) * period);
+					    now - (s64)(fill - 1 - i) * period);
 	}
-	data->fifo_last_ts = now;
+	data->fifo_last_ts = now - (s64)(fill - count) * period;
 	return count;
 }
 
@@ -1557,7 +1648,8 @@ static ssize_t hwfifo_watermark_show(struct device *dev, struct device_attribute
 {
 	struct mma845x_data *data = iio_priv(dev_to_iio_dev(dev));
 
-	return sysfs_emit(buf, "%u\n", data->watermark);
+	/* The FIFO has no level in use while it is off. */
+	return sysfs_emit(buf, "%u\n", data->fifo_on ? data->watermark : 0);
 }
 
 static ssize_t hwfifo_watermark_min_show(struct device *dev, struct device_attribute *attr,
@@ -1648,14 +1740,56 @@ static irqreturn_t mma845x_irq_handler(int irq, void *private)
 	return IRQ_WAKE_THREAD;
 }
 
+/*
+ * The line is level driven unless firmware says otherwise: a source left
+ * asserted would fire again at once, so even one nobody waits for any more
+ * gets its flag cleared.
+ */
+static void mma845x_handle_sources(struct iio_dev *indio_dev, unsigned int src)
+{
+	struct mma845x_data *data = iio_priv(indio_dev);
+	u8 stale[MMA845X_SAMPLE_BYTES];
+	unsigned int evsrc;
+	int ret;
+
+	if (src & MMA845X_INT_FIFO) {
+		mutex_lock(&data->lock);
+		if (data->fifo_on)
+			ret = mma845x_fifo_drain(indio_dev, MMA845X_FIFO_DEPTH);
+		else
+			ret = regmap_read(data->regmap, MMA845X_STATUS, &evsrc);
+		if (ret < 0)
+			dev_warn_ratelimited(data->dev, "FIFO read failed: %d\n", ret);
+		mutex_unlock(&data->lock);
+	}
+	if (src & MMA845X_INT_DRDY) {
+		if (data->drdy_on)
+			mma845x_trigger_poll_nested(data->drdy_trig);
+		else
+			regmap_bulk_read(data->regmap, MMA845X_OUT_X_MSB, stale,
+					 MMA845X_SAMPLE_BYTES);
+	}
+	if (src & MMA845X_INT_TRANS) {
+		if (!regmap_read(data->regmap, MMA845X_TRANSIENT_SRC, &evsrc))
+			mma845x_push_transient(indio_dev, evsrc, data->irq_ts);
+	}
+	if (src & MMA845X_INT_FF_MT) {
+		if (!regmap_read(data->regmap, MMA845X_FF_MT_SRC, &evsrc))
+			mma845x_push_ff_mt(indio_dev, evsrc, data->irq_ts);
+	}
+}
+
 static irqreturn_t mma845x_irq_thread(int irq, void *private)
 {
 	struct iio_dev *indio_dev = private;
 	struct mma845x_data *data = iio_priv(indio_dev);
-	unsigned int enabled, src, evsrc;
-	u8 stale[MMA845X_SAMPLE_BYTES];
+	unsigned int enabled, src, round;
 	bool handled = false;
 	int ret;
+
+	/* Unpowered, the part drives nothing: on a shared line it was another's. */
+	if (!READ_ONCE(data->powered))
+		return IRQ_NONE;
 
 	/*
 	 * After a failed write the part may drive a source the cache no longer
@@ -1670,99 +1804,95 @@ static irqreturn_t mma845x_irq_thread(int irq, void *private)
 	ret = regmap_read(data->regmap, MMA845X_CTRL_REG4, &enabled);
 	if (ret)
 		return IRQ_NONE;
-	/* With a single source enabled, INT_SOURCE cannot say more than the line did. */
-	if (enabled == MMA845X_INT_DRDY || enabled == MMA845X_INT_FIFO) {
-		src = enabled;
-	} else {
-		ret = regmap_read(data->regmap, MMA845X_INT_SOURCE, &src);
-		if (ret) {
-			dev_warn_ratelimited(data->dev, "INT_SOURCE read failed: %d\n", ret);
-			return IRQ_HANDLED;
-		}
-		src &= enabled;
-	}
 
-	/*
-	 * The line is level driven: a source left asserted would fire again at
-	 * once, so even one nobody waits for any more gets its flag cleared.
-	 */
-	if (src & MMA845X_INT_FIFO) {
-		mutex_lock(&data->lock);
-		if (data->fifo_on)
-			ret = mma845x_fifo_drain(indio_dev, MMA845X_FIFO_DEPTH);
-		else
-			ret = regmap_read(data->regmap, MMA845X_STATUS, &evsrc);
-		if (ret < 0)
-			dev_warn_ratelimited(data->dev, "FIFO read failed: %d\n", ret);
-		mutex_unlock(&data->lock);
+	for (round = 0; round < MMA845X_EDGE_ROUNDS; round++) {
+		/*
+		 * With a single source enabled on a level line of its own,
+		 * INT_SOURCE cannot say more than the line did. A shared line
+		 * may have been another part's, and an edge line is read again
+		 * until INT_SOURCE is clear.
+		 */
+		if (!data->irq_shared && !data->irq_edge &&
+		    (enabled == MMA845X_INT_DRDY || enabled == MMA845X_INT_FIFO)) {
+			src = enabled;
+		} else {
+			ret = regmap_read(data->regmap, MMA845X_INT_SOURCE, &src);
+			if (ret) {
+				dev_warn_ratelimited(data->dev, "INT_SOURCE read failed: %d\n",
+						     ret);
+				break;
+			}
+			src &= enabled;
+		}
+		if (!src)
+			break;
+		mma845x_handle_sources(indio_dev, src);
 		handled = true;
-	}
-	if (src & MMA845X_INT_DRDY) {
-		if (data->drdy_on)
-			mma845x_trigger_poll_nested(data->drdy_trig);
-		else
-			regmap_bulk_read(data->regmap, MMA845X_OUT_X_MSB, stale,
-					 MMA845X_SAMPLE_BYTES);
-		handled = true;
-	}
-	if (src & MMA845X_INT_TRANS) {
-		if (!regmap_read(data->regmap, MMA845X_TRANSIENT_SRC, &evsrc))
-			mma845x_push_transient(indio_dev, evsrc, data->irq_ts);
-		handled = true;
-	}
-	if (src & MMA845X_INT_FF_MT) {
-		if (!regmap_read(data->regmap, MMA845X_FF_MT_SRC, &evsrc))
-			mma845x_push_ff_mt(indio_dev, evsrc, data->irq_ts);
-		handled = true;
+		if (!data->irq_edge)
+			break;
 	}
 	return handled ? IRQ_HANDLED : IRQ_NONE;
 }
 
 /*
- * Picks the interrupt line and the pin it is wired to. Firmware that can map
- * interrupts by name (DT) gives the pin directly; otherwise the bus gives one
- * interrupt and interrupt-names, if any, says which pin it is.
+ * Picks the interrupt line and the pin it is wired to: the first pin that
+ * interrupt-names lists (INT1 without names). Firmware that can map interrupts
+ * by name (DT) gives that pin's line directly; otherwise the bus gives the
+ * first interrupt, which is the same one.
  */
 static int mma845x_find_irq(struct mma845x_data *data, int bus_irq, unsigned int *pin)
 {
-	struct fwnode_handle *fwnode = dev_fwnode(data->dev);
+	bool int2 = device_property_match_string(data->dev, "interrupt-names", "INT2") == 0;
 	int irq;
 
-	irq = fwnode_irq_get_byname(fwnode, "INT1");
-	if (irq == -EPROBE_DEFER)
+	*pin = int2 ? 2 : 1;
+	irq = fwnode_irq_get_byname(dev_fwnode(data->dev), int2 ? "INT2" : "INT1");
+	if (irq == -EPROBE_DEFER || irq > 0)
 		return irq;
-	if (irq > 0) {
-		*pin = 1;
-		return irq;
-	}
-	irq = fwnode_irq_get_byname(fwnode, "INT2");
-	if (irq == -EPROBE_DEFER)
-		return irq;
-	if (irq > 0) {
-		*pin = 2;
-		return irq;
-	}
-	*pin = device_property_match_string(data->dev, "interrupt-names", "INT2") == 0 ? 2 : 1;
 	return bus_irq > 0 ? bus_irq : 0;
+}
+
+static void mma845x_wakeup_off(void *dev)
+{
+	device_init_wakeup(dev, false);
 }
 
 static int mma845x_setup_irq(struct iio_dev *indio_dev, int irq, unsigned int pin)
 {
 	struct mma845x_data *data = iio_priv(indio_dev);
+	unsigned long irqflags = IRQF_ONESHOT;
 	struct device *dev = data->dev;
 	unsigned int ctrl3 = 0;
 	int ret;
 
+	/* IPOL follows the active level or edge firmware gives the line. */
 	switch (irq_get_trigger_type(irq)) {
-	case IRQ_TYPE_EDGE_RISING:
+	case IRQ_TYPE_NONE:
+		/* No type given: ask for the level the part drives out of reset. */
+		irqflags |= IRQF_TRIGGER_LOW;
+		break;
+	case IRQ_TYPE_LEVEL_LOW:
+		break;
+	case IRQ_TYPE_EDGE_FALLING:
+		data->irq_edge = true;
+		break;
 	case IRQ_TYPE_LEVEL_HIGH:
 		ctrl3 |= MMA845X_CTRL_REG3_IPOL;
 		break;
-	default:
+	case IRQ_TYPE_EDGE_RISING:
+		ctrl3 |= MMA845X_CTRL_REG3_IPOL;
+		data->irq_edge = true;
 		break;
+	default:
+		return dev_err_probe(dev, -EINVAL, "interrupt type %u: the part drives one level\n",
+				     irq_get_trigger_type(irq));
 	}
-	if (device_property_read_bool(dev, "drive-open-drain"))
+	/* An open-drain output may share a wired-OR line with other parts. */
+	if (device_property_read_bool(dev, "drive-open-drain")) {
 		ctrl3 |= MMA845X_CTRL_REG3_PP_OD;
+		irqflags |= IRQF_SHARED;
+		data->irq_shared = true;
+	}
 
 	/* Every source goes to the one wired pin. */
 	ret = regmap_write(data->regmap, MMA845X_CTRL_REG3, ctrl3);
@@ -1783,10 +1913,20 @@ static int mma845x_setup_irq(struct iio_dev *indio_dev, int irq, unsigned int pi
 	indio_dev->trig = iio_trigger_get(data->drdy_trig);
 
 	ret = devm_request_threaded_irq(dev, irq, mma845x_irq_handler, mma845x_irq_thread,
-					IRQF_ONESHOT, dev_name(dev), indio_dev);
+					irqflags, dev_name(dev), indio_dev);
 	if (ret)
 		return dev_err_probe(dev, ret, "cannot request IRQ %d\n", irq);
 	data->irq = irq;
+
+	/* The motion and transient detectors may wake the system. */
+	if (device_property_read_bool(dev, "wakeup-source")) {
+		ret = device_init_wakeup(dev, true);
+		if (ret)
+			return ret;
+		ret = devm_add_action_or_reset(dev, mma845x_wakeup_off, dev);
+		if (ret)
+			return ret;
+	}
 	return 0;
 }
 
@@ -1864,7 +2004,7 @@ static const struct iio_event_spec mma845x_freefall_event[] = {
 #define MMA845X_HPF_AVAIL	(MMA845X_HPF_SHARED | BIT(IIO_CHAN_INFO_CALIBBIAS))
 
 /* Samples are left-justified in 16 bits: shift is 16 - bits. */
-#define MMA845X_AXIS(axis, index, bits, shift_bits, shared, avail) {		\
+#define MMA845X_AXIS(axis, index, bits, shift_bits, shared, avail, ev, n_ev) {	\
 	.type = IIO_ACCEL,							\
 	.modified = 1,								\
 	.channel2 = IIO_MOD_##axis,						\
@@ -1879,8 +2019,8 @@ static const struct iio_event_spec mma845x_freefall_event[] = {
 		.shift = shift_bits,						\
 		.endianness = IIO_BE,						\
 	},									\
-	.event_spec = mma845x_axis_events,					\
-	.num_event_specs = ARRAY_SIZE(mma845x_axis_events),			\
+	.event_spec = ev,							\
+	.num_event_specs = n_ev,						\
 	.ext_info = mma845x_ext_info,						\
 }
 
@@ -1893,27 +2033,57 @@ static const struct iio_event_spec mma845x_freefall_event[] = {
 	.num_event_specs = ARRAY_SIZE(mma845x_freefall_event),			\
 }
 
+/*
+ * A part's channels: x, y, z at its resolution, with the high-pass data filter
+ * or not, the timestamp, and the freefall channel (events only). Without an
+ * interrupt line there are no events, and no freefall channel.
+ */
+#define MMA845X_EV_AXIS(axis, index, bits, shift_bits, shared, avail)		\
+	MMA845X_AXIS(axis, index, bits, shift_bits, shared, avail,		\
+		     mma845x_axis_events, ARRAY_SIZE(mma845x_axis_events))
+
 static const struct iio_chan_spec mma8451_channels[] = {
-	MMA845X_AXIS(X, 0, 14, 2, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL),
-	MMA845X_AXIS(Y, 1, 14, 2, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL),
-	MMA845X_AXIS(Z, 2, 14, 2, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL),
+	MMA845X_EV_AXIS(X, 0, 14, 2, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL),
+	MMA845X_EV_AXIS(Y, 1, 14, 2, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL),
+	MMA845X_EV_AXIS(Z, 2, 14, 2, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL),
+	IIO_CHAN_SOFT_TIMESTAMP(3),
 	MMA845X_FREEFALL_CHANNEL,
+};
+
+static const struct iio_chan_spec mma8451_channels_noirq[] = {
+	MMA845X_AXIS(X, 0, 14, 2, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL, NULL, 0),
+	MMA845X_AXIS(Y, 1, 14, 2, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL, NULL, 0),
+	MMA845X_AXIS(Z, 2, 14, 2, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL, NULL, 0),
 	IIO_CHAN_SOFT_TIMESTAMP(3),
 };
 
 static const struct iio_chan_spec mma8452_channels[] = {
-	MMA845X_AXIS(X, 0, 12, 4, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL),
-	MMA845X_AXIS(Y, 1, 12, 4, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL),
-	MMA845X_AXIS(Z, 2, 12, 4, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL),
+	MMA845X_EV_AXIS(X, 0, 12, 4, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL),
+	MMA845X_EV_AXIS(Y, 1, 12, 4, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL),
+	MMA845X_EV_AXIS(Z, 2, 12, 4, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL),
+	IIO_CHAN_SOFT_TIMESTAMP(3),
 	MMA845X_FREEFALL_CHANNEL,
+};
+
+static const struct iio_chan_spec mma8452_channels_noirq[] = {
+	MMA845X_AXIS(X, 0, 12, 4, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL, NULL, 0),
+	MMA845X_AXIS(Y, 1, 12, 4, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL, NULL, 0),
+	MMA845X_AXIS(Z, 2, 12, 4, MMA845X_HPF_SHARED, MMA845X_HPF_AVAIL, NULL, 0),
 	IIO_CHAN_SOFT_TIMESTAMP(3),
 };
 
 static const struct iio_chan_spec mma8453_channels[] = {
-	MMA845X_AXIS(X, 0, 10, 6, MMA845X_INFO_SHARED, MMA845X_INFO_AVAIL),
-	MMA845X_AXIS(Y, 1, 10, 6, MMA845X_INFO_SHARED, MMA845X_INFO_AVAIL),
-	MMA845X_AXIS(Z, 2, 10, 6, MMA845X_INFO_SHARED, MMA845X_INFO_AVAIL),
+	MMA845X_EV_AXIS(X, 0, 10, 6, MMA845X_INFO_SHARED, MMA845X_INFO_AVAIL),
+	MMA845X_EV_AXIS(Y, 1, 10, 6, MMA845X_INFO_SHARED, MMA845X_INFO_AVAIL),
+	MMA845X_EV_AXIS(Z, 2, 10, 6, MMA845X_INFO_SHARED, MMA845X_INFO_AVAIL),
+	IIO_CHAN_SOFT_TIMESTAMP(3),
 	MMA845X_FREEFALL_CHANNEL,
+};
+
+static const struct iio_chan_spec mma8453_channels_noirq[] = {
+	MMA845X_AXIS(X, 0, 10, 6, MMA845X_INFO_SHARED, MMA845X_INFO_AVAIL, NULL, 0),
+	MMA845X_AXIS(Y, 1, 10, 6, MMA845X_INFO_SHARED, MMA845X_INFO_AVAIL, NULL, 0),
+	MMA845X_AXIS(Z, 2, 10, 6, MMA845X_INFO_SHARED, MMA845X_INFO_AVAIL, NULL, 0),
 	IIO_CHAN_SOFT_TIMESTAMP(3),
 };
 
@@ -1923,9 +2093,12 @@ static const unsigned long mma845x_scan_masks[] = { GENMASK(2, 0), 0 };
 const struct mma845x_chip_info mma8451_chip_info = {
 	.name = "mma8451",
 	.who_am_i = 0x1a,
-	.resolution = 14,
 	.has_fifo = true,
-	.has_hpf_data = true,
+	.channels = mma8451_channels,
+	.num_channels = ARRAY_SIZE(mma8451_channels),
+	.channels_noirq = mma8451_channels_noirq,
+	.num_channels_noirq = ARRAY_SIZE(mma8451_channels_noirq),
+	.scales = mma8451_scales,
 	.regmap_config = &mma845x_regmap_config,
 };
 EXPORT_SYMBOL_NS_GPL(mma8451_chip_info, MMA845X_NS);
@@ -1933,8 +2106,11 @@ EXPORT_SYMBOL_NS_GPL(mma8451_chip_info, MMA845X_NS);
 const struct mma845x_chip_info mma8452_chip_info = {
 	.name = "mma8452",
 	.who_am_i = 0x2a,
-	.resolution = 12,
-	.has_hpf_data = true,
+	.channels = mma8452_channels,
+	.num_channels = ARRAY_SIZE(mma8452_channels),
+	.channels_noirq = mma8452_channels_noirq,
+	.num_channels_noirq = ARRAY_SIZE(mma8452_channels_noirq),
+	.scales = mma8452_scales,
 	.regmap_config = &mma845x_nofifo_regmap_config,
 };
 EXPORT_SYMBOL_NS_GPL(mma8452_chip_info, MMA845X_NS);
@@ -1942,7 +2118,11 @@ EXPORT_SYMBOL_NS_GPL(mma8452_chip_info, MMA845X_NS);
 const struct mma845x_chip_info mma8453_chip_info = {
 	.name = "mma8453",
 	.who_am_i = 0x3a,
-	.resolution = 10,
+	.channels = mma8453_channels,
+	.num_channels = ARRAY_SIZE(mma8453_channels),
+	.channels_noirq = mma8453_channels_noirq,
+	.num_channels_noirq = ARRAY_SIZE(mma8453_channels_noirq),
+	.scales = mma8453_scales,
 	.regmap_config = &mma845x_nofifo_regmap_config,
 };
 EXPORT_SYMBOL_NS_GPL(mma8453_chip_info, MMA845X_NS);
@@ -1953,6 +2133,7 @@ static void mma845x_power_off(void *arg)
 {
 	struct mma845x_data *data = arg;
 
+	cancel_delayed_work_sync(&data->watch);
 	if (!data->powered)
 		return;
 	regmap_clear_bits(data->regmap, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_ACTIVE);
@@ -1998,6 +2179,7 @@ static int mma845x_runtime_suspend(struct device *dev)
 	struct mma845x_data *data = iio_priv(dev_get_drvdata(dev));
 	int ret;
 
+	cancel_delayed_work_sync(&data->watch);
 	mutex_lock(&data->lock);
 	/* The supplies go off next, so a failed standby write costs nothing. */
 	ret = regmap_clear_bits(data->regmap, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_ACTIVE);
@@ -2010,6 +2192,7 @@ static int mma845x_runtime_suspend(struct device *dev)
 		regcache_cache_only(data->regmap, false);
 		data->powered = true;
 		data->resync_needed = true;
+		schedule_delayed_work(&data->watch, msecs_to_jiffies(MMA845X_WATCH_MS));
 	}
 	mutex_unlock(&data->lock);
 	return ret;
@@ -2042,17 +2225,79 @@ static int mma845x_runtime_resume(struct device *dev)
 		ret = regmap_set_bits(data->regmap, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_ACTIVE);
 	data->resync_needed = ret != 0;
 	ret = 0;
+	schedule_delayed_work(&data->watch, msecs_to_jiffies(MMA845X_WATCH_MS));
 out:
 	mutex_unlock(&data->lock);
 	return ret;
 }
 
 /*
+ * System sleep: with an event armed and the device allowed to wake the system,
+ * the part stays powered and measuring, its data interrupts masked, and its
+ * line becomes a wake-up interrupt. Otherwise the interrupt is disabled (which
+ * waits for a running handler) before the runtime suspend makes the regmap
+ * cache-only, so that no handler meets a part without power.
+ */
+static int mma845x_suspend(struct device *dev)
+{
+	struct mma845x_data *data = iio_priv(dev_get_drvdata(dev));
+	int ret;
+
+	if (data->irq <= 0)
+		return pm_runtime_force_suspend(dev);
+
+	mutex_lock(&data->lock);
+	data->wake_armed = device_may_wakeup(dev) && data->events_on && data->powered;
+	if (data->wake_armed) {
+		ret = regmap_read(data->regmap, MMA845X_CTRL_REG4, &data->sleep_int_data);
+		data->sleep_int_data &= MMA845X_INT_FIFO | MMA845X_INT_DRDY;
+		if (!ret)
+			ret = mma845x_update_one(data, MMA845X_CTRL_REG4,
+						 MMA845X_INT_FIFO | MMA845X_INT_DRDY, 0);
+		if (!ret)
+			ret = enable_irq_wake(data->irq);
+		data->wake_armed = !ret;
+	}
+	mutex_unlock(&data->lock);
+	if (data->wake_armed)
+		return 0;
+
+	disable_irq(data->irq);
+	ret = pm_runtime_force_suspend(dev);
+	if (ret)
+		enable_irq(data->irq);
+	return ret;
+}
+
+static int mma845x_resume(struct device *dev)
+{
+	struct mma845x_data *data = iio_priv(dev_get_drvdata(dev));
+	int ret;
+
+	if (data->irq <= 0)
+		return pm_runtime_force_resume(dev);
+
+	if (data->wake_armed) {
+		disable_irq_wake(data->irq);
+		mutex_lock(&data->lock);
+		data->wake_armed = false;
+		ret = mma845x_update_one(data, MMA845X_CTRL_REG4,
+					 MMA845X_INT_FIFO | MMA845X_INT_DRDY, data->sleep_int_data);
+		mutex_unlock(&data->lock);
+		return ret;
+	}
+
+	ret = pm_runtime_force_resume(dev);
+	enable_irq(data->irq);
+	return ret;
+}
+
+/*
  * Spelt out: before 6.3 the EXPORT_*_RUNTIME_DEV_PM_OPS() helpers leave out the
- * system sleep callbacks. System sleep goes through the runtime callbacks.
+ * system sleep callbacks.
  */
 EXPORT_NS_GPL_DEV_PM_OPS(mma845x_pm_ops, IIO_MMA845X) = {
-	SYSTEM_SLEEP_PM_OPS(pm_runtime_force_suspend, pm_runtime_force_resume)
+	SYSTEM_SLEEP_PM_OPS(mma845x_suspend, mma845x_resume)
 	RUNTIME_PM_OPS(mma845x_runtime_suspend, mma845x_runtime_resume, NULL)
 };
 
@@ -2061,7 +2306,6 @@ EXPORT_NS_GPL_DEV_PM_OPS(mma845x_pm_ops, IIO_MMA845X) = {
 int mma845x_core_probe(struct device *dev, struct regmap *regmap,
 		       const struct mma845x_chip_info *chip, int bus_irq)
 {
-	struct iio_chan_spec *channels;
 	struct mma845x_data *data;
 	struct iio_dev *indio_dev;
 	unsigned int pin, i;
@@ -2077,27 +2321,11 @@ int mma845x_core_probe(struct device *dev, struct regmap *regmap,
 	data->chip = chip;
 	data->watermark = MMA845X_FIFO_DEPTH / 2;
 	mutex_init(&data->lock);
+	INIT_DELAYED_WORK(&data->watch, mma845x_watch);
 	dev_set_drvdata(dev, indio_dev);
+	mma845x_build_avail(data);
 
-	switch (chip->resolution) {
-	case 14:
-		data->scales = mma8451_scales;
-		channels = devm_kmemdup(dev, mma8451_channels, sizeof(mma8451_channels),
-					GFP_KERNEL);
-		break;
-	case 12:
-		data->scales = mma8452_scales;
-		channels = devm_kmemdup(dev, mma8452_channels, sizeof(mma8452_channels),
-					GFP_KERNEL);
-		break;
-	default:
-		data->scales = mma8453_scales;
-		channels = devm_kmemdup(dev, mma8453_channels, sizeof(mma8453_channels),
-					GFP_KERNEL);
-		break;
-	}
-	if (!channels)
-		return -ENOMEM;
+	data->scales = chip->scales;
 
 	for (i = 0; i < ARRAY_SIZE(mma845x_supply_names); i++)
 		data->supplies[i].supply = mma845x_supply_names[i];
@@ -2126,13 +2354,10 @@ int mma845x_core_probe(struct device *dev, struct regmap *regmap,
 	ret = iio_read_mount_matrix(dev, &data->orientation);
 	if (ret)
 		return dev_err_probe(dev, ret, "invalid mount-matrix\n");
-	device_property_read_string(dev, "label", &indio_dev->label);
 
 	indio_dev->name = chip->name;
 	indio_dev->info = &mma845x_info;
 	indio_dev->modes = INDIO_DIRECT_MODE;
-	indio_dev->channels = channels;
-	indio_dev->num_channels = ARRAY_SIZE(mma8451_channels);
 	indio_dev->available_scan_masks = mma845x_scan_masks;
 
 	irq = mma845x_find_irq(data, bus_irq, &pin);
@@ -2142,10 +2367,12 @@ int mma845x_core_probe(struct device *dev, struct regmap *regmap,
 		ret = mma845x_setup_irq(indio_dev, irq, pin);
 		if (ret)
 			return ret;
+		indio_dev->channels = chip->channels;
+		indio_dev->num_channels = chip->num_channels;
 	} else {
 		/* No interrupt line: no events, and samples only from other triggers. */
-		for (i = 0; i < ARRAY_SIZE(mma8451_channels); i++)
-			channels[i].num_event_specs = 0;
+		indio_dev->channels = chip->channels_noirq;
+		indio_dev->num_channels = chip->num_channels_noirq;
 	}
 
 	fifo = chip->has_fifo && irq;
@@ -2162,6 +2389,7 @@ int mma845x_core_probe(struct device *dev, struct regmap *regmap,
 	ret = regmap_set_bits(regmap, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_ACTIVE);
 	if (ret)
 		return ret;
+	schedule_delayed_work(&data->watch, msecs_to_jiffies(MMA845X_WATCH_MS));
 
 	pm_runtime_set_autosuspend_delay(dev, MMA845X_AUTOSUSPEND_MS);
 	pm_runtime_use_autosuspend(dev);

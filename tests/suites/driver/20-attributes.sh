@@ -45,7 +45,7 @@ for P in 8451 8452 8453; do
 	bad in_accel_scale 0.002
 
 	# output data rate
-	check_eq "$P: eight rates" "800.000000 400.000000 200.000000 100.000000 50.000000 12.500000 6.250000 1.560000" \
+	check_eq "$P: eight rates" "800.000000 400.000000 200.000000 100.000000 50.000000 12.500000 6.250000 1.562500" \
 		"$(attr in_accel_sampling_frequency_available)"
 	i=0
 	for f in $(attr in_accel_sampling_frequency_available); do
@@ -71,33 +71,40 @@ for P in 8451 8452 8453; do
 	bad in_accel_oversampling_ratio 2.5
 	check_eq "$P: four power modes" "normal low_noise_low_power high_resolution low_power" \
 		"$(attr in_accel_power_mode_available)"
+	# power_mode only names the mode the oversampling ratio selected: one writable
+	# control per register field
+	check_fail "$P: power_mode is read-only" put in_accel_power_mode normal
+	check_eq "$P: ... and still reads low_power" low_power "$(attr in_accel_power_mode)"
+	check_eq "$P: ... with MODS still 3" 3 "$(field 0x2b 0 3)"
+	# at 1.5625 Hz every mode has a ratio of its own
+	put in_accel_sampling_frequency 1.562500
+	check_eq "$P: low power at 1.5625 Hz oversamples 16" 16 "$(attr in_accel_oversampling_ratio)"
+	check_eq "$P: ratios at 1.5625 Hz" "128 32 1024 16" "$(attr in_accel_oversampling_ratio_available)"
 	i=0
-	for m in normal low_noise_low_power high_resolution low_power; do
-		check "$P: power mode $m accepted" put in_accel_power_mode $m
-		check_eq "$P: MODS is $i for $m" $i "$(field 0x2b 0 3)"
+	for r in 128 32 1024 16; do
+		check "$P: oversampling $r accepted" put in_accel_oversampling_ratio $r
+		check_eq "$P: MODS is $i for ratio $r" $i "$(field 0x2b 0 3)"
 		i=$((i + 1))
 	done
-	put in_accel_sampling_frequency 1.56
-	check_eq "$P: low power at 1.56 Hz oversamples 16" 16 "$(attr in_accel_oversampling_ratio)"
-	put in_accel_power_mode normal
-	check_eq "$P: normal at 1.56 Hz oversamples 128" 128 "$(attr in_accel_oversampling_ratio)"
+	check_eq "$P: power_mode follows the last ratio" low_power "$(attr in_accel_power_mode)"
+	put in_accel_oversampling_ratio 128
+	check_eq "$P: normal at 1.5625 Hz oversamples 128" 128 "$(attr in_accel_oversampling_ratio)"
 	put in_accel_sampling_frequency 100
-	bad in_accel_power_mode turbo
 
 	# low noise: refused above 4 g, and 8 g refused while on
 	set -- $(attr in_accel_scale_available)
 	put in_accel_scale "$3"
 	bad in_accel_low_noise_en 1
-	check "$P: the refusal is explained" sh -c 'dmesg | tail -3 | grep -q "low-noise mode refused"'
 	put in_accel_scale "$2"
 	check "$P: low noise on at 4 g" put in_accel_low_noise_en 1
 	check_eq "$P: LNOISE bit set" 1 "$(field 0x2a 2 1)"
 	check_eq "$P: low_noise_en reads 1" 1 "$(attr in_accel_low_noise_en)"
 	bad in_accel_scale "$3"
-	check "$P: 8 g refusal explained" sh -c 'dmesg | tail -3 | grep -q "8 g full scale refused"'
+	check_eq "$P: 8 g is not offered while low noise is on" "$1 $2" "$(attr in_accel_scale_available)"
 	check "$P: 2 g allowed with low noise" put in_accel_scale "$1"
 	check "$P: low noise off" put in_accel_low_noise_en 0
 	check_eq "$P: LNOISE bit clear" 0 "$(field 0x2a 2 1)"
+	check_eq "$P: 8 g offered again" "$1 $2 $3" "$(attr in_accel_scale_available)"
 	bad in_accel_low_noise_en maybe
 
 	# high-pass filter on the data path

@@ -55,6 +55,7 @@ log "triggered: $(sim_counter 0 irqs_int1) interrupts, $(sim_counter 0 transfers
 check "no trigger selects the FIFO" sh -c "echo > $DEV/trigger/current_trigger"
 check "watermark 16" sh -c "echo 16 > $DEV/buffer/watermark"
 check_eq "hwfifo off before enable" 0 "$(cat "$DEV/buffer/hwfifo_enabled")"
+check_eq "hwfifo_watermark is 0 while the FIFO is off" 0 "$(cat "$DEV/buffer/hwfifo_watermark")"
 check "FIFO capture starts" sh -c "echo 1 > $DEV/buffer/enable"
 check_eq "hwfifo_enabled while running" 1 "$(cat "$DEV/buffer/hwfifo_enabled")"
 check_eq "hwfifo_watermark follows the buffer watermark" 16 "$(cat "$DEV/buffer/hwfifo_watermark")"

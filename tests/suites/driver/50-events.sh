@@ -5,7 +5,7 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
-T=/sys/kernel/debug/tracing
+T=$EV_TRACE
 EV=$DEV
 
 # codes: the event codes pushed since the last clear, one per line, as 0x... hex.
@@ -33,20 +33,10 @@ TRANS_X=0x101010300000000
 MOTION_Y=0x1020300000000
 FREEFALL=0x102070300000000
 
-# iio_push_event lives in industrialio, loaded with the driver: probe it per part.
-probe_on() {
-	echo 'p:mma845x_ev iio_push_event code=$arg2:x64' >>"$T/kprobe_events" &&
-		echo 1 >"$T/events/kprobes/mma845x_ev/enable" &&
-		echo 1 >"$T/tracing_on"
-}
-probe_off() {
-	echo 0 >"$T/events/kprobes/mma845x_ev/enable"
-	echo '-:mma845x_ev' >>"$T/kprobe_events"
-}
 
 for P in 8451 8452 8453; do
 	drv_up mma$P parts=$P || exit 1
-	check "$P: kprobe on iio_push_event" probe_on || exit 1
+	check "$P: kprobe on iio_push_event" ev_probe_on || exit 1
 	sim_set 0 noise_ug_rthz 0 0
 	put in_accel_sampling_frequency 100
 	E=$DEV/events
@@ -57,6 +47,12 @@ for P in 8451 8452 8453; do
 	check_fail "$P: threshold 128 refused" sh -c "echo 128 > $E/in_accel_mag_rising_value"
 	check "$P: transient period 0.02 s" sh -c "echo 0.02 > $E/in_accel_mag_rising_period"
 	check_eq "$P: period reads back" 0.020000 "$(cat $E/in_accel_mag_rising_period)"
+	# the period is kept in seconds: the count follows rate and mode
+	put in_accel_sampling_frequency 400
+	check_eq "$P: period still 0.02 s at 400 Hz" 0.020000 "$(cat $E/in_accel_mag_rising_period)"
+	check_eq "$P: ... as 8 steps of 2.5 ms" 8 "$(resume; sim_reg 0 0x20)"
+	put in_accel_sampling_frequency 100
+	check_eq "$P: period still 0.02 s back at 100 Hz" 0.020000 "$(cat $E/in_accel_mag_rising_period)"
 	check_fail "$P: period 100 s refused" sh -c "echo 100 > $E/in_accel_mag_rising_period"
 	check "$P: transient HPF 2 Hz" sh -c "echo 2 > $E/in_accel_mag_rising_high_pass_filter_3db"
 	check_eq "$P: HPF reads back" 2.000000 "$(cat $E/in_accel_mag_rising_high_pass_filter_3db)"
@@ -102,7 +98,7 @@ for P in 8451 8452 8453; do
 	check "$P: motion y off" sh -c "echo 0 > $E/in_accel_y_thresh_rising_en"
 	sim_set 0 orientation +Z
 	check_eq "$P: no write while active" 0 "$(violations)"
-	probe_off
+	ev_probe_off
 	drv_down
 done
 dmesg_clean "dmesg clean"

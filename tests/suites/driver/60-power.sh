@@ -10,7 +10,8 @@ for P in 8451 8452 8453; do
 	set -- $(attr in_accel_scale_available)
 	put in_accel_scale "$2"
 	put in_accel_sampling_frequency 200
-	put in_accel_power_mode high_resolution
+	# high resolution: oversampling 8 at 200 Hz
+	put in_accel_oversampling_ratio 8
 	put in_accel_low_noise_en 1
 	put in_accel_x_calibbias 10
 	put in_accel_y_calibbias -20

@@ -164,3 +164,27 @@ counts_per_g() {
 	case $1 in 8451) _c=4096 ;; 8452) _c=1024 ;; 8453) _c=256 ;; esac
 	echo $((_c >> $2))
 }
+
+# buffer_source fifo|trigger: the buffer runs from the 8451Q FIFO at watermark 16
+# (no trigger) or from the part's data-ready trigger.
+buffer_source() {
+	if [ "$1" = fifo ]; then
+		echo >"$DEV/trigger/current_trigger" && put buffer/watermark 16
+	else
+		echo "$(attr name)-dev0" >"$DEV/trigger/current_trigger"
+	fi
+}
+
+# ev_probe_on / ev_probe_off: busybox cannot read the IIO event descriptor, so a
+# kprobe on iio_push_event (in industrialio, loaded with the driver) records every
+# event code the driver pushes in the trace buffer, as code=0x...
+EV_TRACE=/sys/kernel/debug/tracing
+ev_probe_on() {
+	echo 'p:mma845x_ev iio_push_event code=$arg2:x64' >>"$EV_TRACE/kprobe_events" &&
+		echo 1 >"$EV_TRACE/events/kprobes/mma845x_ev/enable" &&
+		echo 1 >"$EV_TRACE/tracing_on"
+}
+ev_probe_off() {
+	echo 0 >"$EV_TRACE/events/kprobes/mma845x_ev/enable"
+	echo '-:mma845x_ev' >>"$EV_TRACE/kprobe_events"
+}

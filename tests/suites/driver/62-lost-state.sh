@@ -1,0 +1,65 @@
+# Power lost behind the driver's back while nothing reads raw values: a running
+# buffer (FIFO and data-ready trigger) and an armed event must notice it, replay
+# the configuration (calibbias included) and go on.
+. /bench/tests/lib/bench.sh
+. /bench/tests/suites/driver/common.inc
+
+drv_up mma8451 parts=8451 || exit 1
+sim_set 0 noise_ug_rthz 0 0
+put in_accel_sampling_frequency 100
+put in_accel_z_calibbias 32
+z=$(attr in_accel_z_raw)
+check_eq "z is 1 g plus 32/512 g" $((4096 + 32 * 8)) "$z"
+enable_scan
+configured=$(cfg_regs)
+
+for mode in fifo trigger; do
+	buffer_source $mode
+	check "$mode: capture starts" put buffer/enable 1
+	sleep 1
+	before=$(attr buffer/data_available)
+	check_range "$mode: capture runs before the loss" 50 100000 "$before"
+	# what the buffer holds now was taken before the loss: leave it out
+	dd if="/dev/$(basename "$DEV")" of=/dev/null bs=$((before * 16)) count=1 2>/dev/null
+	logged=$(dmesg | grep -c "lost its configuration")
+	sim_set 0 power_loss 1
+	sleep 3
+	after=$(attr buffer/data_available)
+	check "$mode: capture stops" put buffer/enable 0
+	after=$(attr buffer/data_available)
+	log "$mode: $before scans before the loss, $after in the 3 s after it"
+	# 100 Hz for 3 s: at least 2 s of it after the replay
+	check_range "$mode: capture went on after the power loss" 200 100000 "$after"
+	check_eq "$mode: OFF_Z is back in the part" 32 "$(sim_reg 0 0x31)"
+	rm -f /tmp/lost.bin
+	[ "$after" -gt 0 ] && dd if="/dev/$(basename "$DEV")" of=/tmp/lost.bin bs=$((after * 16)) count=1 2>/dev/null
+	set -- $(scan_stats /tmp/lost.bin 2)
+	log "$mode: stats $*"
+	# a few scans may have left before the loss; none without the calibbias after it
+	check_eq "$mode: z is 1 g plus calibbias in every scan after the loss" "$z $z" "${6:-} ${7:-}"
+	check_range "$mode: the loss was logged" $((logged + 1)) 1000 "$(dmesg | grep -c "lost its configuration")"
+	check_eq "$mode: every configuration register restored" "$configured" "$(cfg_regs)"
+done
+
+# an armed transient event after a power loss
+E=$DEV/events
+T=$EV_TRACE
+ev_probe_on
+put events/in_accel_mag_rising_value 8
+put events/in_accel_mag_rising_period 0.02
+check "event: transient x on" put events/in_accel_x_mag_rising_en 1
+sleep 0.5
+sim_set 0 power_loss 1
+sleep 3
+: >"$T/trace"
+sim_set 0 orientation +X
+sleep 1
+check "event: the transient fired after the power loss" grep -q 'code=0x101010300000000' "$T/trace"
+check_eq "event: OFF_Z is back in the part" 32 "$(sim_reg 0 0x31)"
+put events/in_accel_x_mag_rising_en 0
+ev_probe_off
+sim_set 0 orientation +Z
+check_eq "no write while active" 0 "$(violations)"
+drv_down
+dmesg_clean "dmesg clean"
+bench_end
