@@ -26,13 +26,23 @@ properties:
     enum: [0x1c, 0x1d]
 
   interrupts:
+    description:
+      The lines of the wired pins. The trigger type says how the board wires
+      them and the driver sets the pins' polarity (CTRL_REG3 IPOL) to match -
+      IRQ_TYPE_LEVEL_LOW or IRQ_TYPE_EDGE_FALLING for active low (the part's
+      reset state), IRQ_TYPE_LEVEL_HIGH or IRQ_TYPE_EDGE_RISING for active
+      high. With no type (0) the driver requests IRQ_TYPE_LEVEL_LOW. Both edges
+      at once is refused. An edge line is handled until the part's interrupt
+      source register reads clear.
     minItems: 1
     maxItems: 2
 
   interrupt-names:
     description:
       The pins that are wired to the host, in the order of the interrupts
-      property. The driver routes its interrupts to the first one listed.
+      property. The driver uses one line only, the first one listed, and
+      routes all its interrupts to that pin; without names the one line is
+      taken as INT1.
     minItems: 1
     maxItems: 2
     items:
@@ -42,7 +52,15 @@ properties:
     type: boolean
     description:
       The interrupt pins are open drain (the board has a pull-up); without this
-      property they are driven push-pull.
+      property they are driven push-pull. Open-drain pins may share one
+      wired-OR line with other devices; the driver then requests it shared.
+
+  wakeup-source:
+    type: boolean
+    description:
+      The motion, transient and freefall detectors may wake the system from
+      sleep through the interrupt line; while one of them is enabled, the
+      part stays powered during system sleep.
 
   vdd-supply:
     description: Core supply, 1.95 V to 3.6 V.
