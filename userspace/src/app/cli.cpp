@@ -44,7 +44,7 @@ struct CommandOptions {
     std::string face = "+Z";
     std::string six_face;
     bool six_clear = false;
-    std::string method = "mean4";
+    std::string method = "midpoint";
     bool restore_if_present = false;
 };
 
@@ -238,6 +238,9 @@ class Command {
             return finish(run_zero(env, *procedure_options, persist));
         }
         if (name == "verify") {
+            if (*saved) {
+                procedure_options->saved_sensitivity = (**saved).sensitivity;
+            }
             return finish(run_verify(env, *procedure_options));
         }
         if (name == "six") {
@@ -283,7 +286,7 @@ class Command {
         p.face = *face;
         p.timeout = std::chrono::milliseconds(static_cast<long>(global_.timeout_s * 1000));
         p.six_method =
-            options.method == "midpoint" ? SixMethod::midpoint : SixMethod::mean_of_zero_g_faces;
+            options.method == "mean4" ? SixMethod::mean_of_zero_g_faces : SixMethod::midpoint;
         p.serial = global_.serial;
         p.tool_version = IIO_ACCEL_CAL_VERSION;
         p.timestamp = utc_timestamp();
@@ -583,8 +586,8 @@ int run_cli(int argc, char** argv, const CancelToken& cancel) {
     six->add_option("--face", options.six_face, "fixture mode: the face up for this call");
     six->add_flag("--clear", options.six_clear, "discard the fixture-mode faces measured so far");
     six->add_option("--method", options.method,
-                    "offset from the mean of the four 0 g faces (mean4) or the midpoint of "
-                    "+1 g and -1 g (midpoint)")
+                    "offset from the midpoint of +1 g and -1 g (midpoint: a face's tilt "
+                    "cancels) or the mean of the four 0 g faces (mean4, the note's first)")
         ->check(CLI::IsMember({"mean4", "midpoint"}))
         ->capture_default_str();
     app.add_subcommand("zero",

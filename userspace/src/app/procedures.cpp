@@ -287,7 +287,8 @@ Result<SampleStats> check_write(const WriteCheck& check, const Triple& registers
                                 OffsetEstimate& estimate, std::vector<std::string>& notes) {
     const double quantum_g = 1.0 / check.ctx.counts_per_g;
     auto after = measure(check.ctx, check.samples,
-                         fmt::format("checking the write on face {}", check.face.name()));
+                         fmt::format("checking the write on face {}", check.face.name()), {},
+                         samples_held_before_write);
     if (!after) {
         return after.error();
     }
@@ -298,7 +299,8 @@ Result<SampleStats> check_write(const WriteCheck& check, const Triple& registers
             fmt::format("the check after the write was {:.3f} mg from the prediction "
                         "(noise explains {:.3f} mg): measured again in full",
                         max_abs(fit.difference_g) * 1e3, fit.tolerance_g * 1e3));
-        after = measure(check.ctx, check.full_samples, "measuring again after the write");
+        after = measure(check.ctx, check.full_samples, "measuring again after the write", {},
+                        samples_held_before_write);
         if (!after) {
             return after.error();
         }
@@ -490,14 +492,14 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
         }
         face = *pose->face;
     }
-    // The vertical axis reads its own sensitivity, not 1 g: take that out of the residual.
-    Vec3 expected = face.gravity();
-    for (std::size_t i = 0; i < 3; ++i) {
-        expected[i] *= solution->sensitivity[i];
-    }
+    // The face was measured moments ago: what it read then, apart from the offset, is what
+    // it reads now, with its sensitivity, cross-axis coupling and tilt, which one face cannot
+    // separate from an offset. Only the registers' step is checked against it.
+    const std::size_t k = face_index(face);
+    const Vec3 expected = *progress.part_readings[k] - part_offset;
     const std::size_t samples = record.samples_per_face;
     const double noise_g = std::max({record.noise_g[0], record.noise_g[1], record.noise_g[2]});
-    OffsetEstimate estimate(part_offset, {0, 0, 0}, samples);
+    OffsetEstimate estimate(part_offset, {0, 0, 0}, std::max<std::size_t>(progress.samples[k], 1));
     const WriteCheck check{
         ctx, face, expected, noise_g, session.check_samples_for(noise_g, samples), samples};
     auto after = check_write(check, *target, estimate, session.notes());
@@ -557,12 +559,21 @@ Result<CalibrationRecord> run_verify(const ProcedureEnv& env, const ProcedureOpt
     record.samples_per_face = samples;
     record.faces.push_back(face_average(face, *stats));
     record.noise_g = stats->stddev();
-    record.as_found_offset_g = flat_offset(stats->mean(), face);
+    Vec3 expected = face.gravity();
+    if (options.saved_sensitivity) {
+        const std::size_t v = index(face.axis);
+        expected[v] *= (*options.saved_sensitivity)[v];
+        session.notes().push_back(fmt::format(
+            "{} up; the vertical axis is expected to read the saved sensitivity {:.5f} g/g",
+            face.name(), (*options.saved_sensitivity)[v]));
+    } else {
+        session.notes().push_back(fmt::format(
+            "{} up; the vertical axis's residual includes its sensitivity error", face.name()));
+    }
+    record.as_found_offset_g = stats->mean() - expected;
     record.part_offset_g = remove_register_offset(record.as_found_offset_g, session.as_found());
     record.residual_g = record.as_found_offset_g;
     record.as_left_lsb = session.as_found();
-    session.notes().push_back(fmt::format(
-        "{} up; the vertical axis's residual includes its sensitivity error", face.name()));
     record.checks = check_limits(
         Measurements{record.part_offset_g, record.noise_g, record.residual_g, std::nullopt},
         options.limits);
