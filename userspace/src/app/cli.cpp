@@ -217,6 +217,15 @@ class Command {
         if (!lock) {
             return report_error(lock.error());
         }
+        // No other run of ours holds it now: a buffer still enabled is a killed run's, or
+        // another program's.
+        auto reclaimed = device_->reclaim_buffer();
+        if (!reclaimed) {
+            return report_error(reclaimed.error());
+        }
+        if (!reclaimed->empty()) {
+            std::cerr << "iio-accel-cal: " << *reclaimed << std::endl;
+        }
         if (name == "reset") {
             return write_registers({0, 0, 0}, "reset");
         }

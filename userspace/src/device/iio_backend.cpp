@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include "device/device.hpp"
+#include "device/stale_buffer.hpp"
 
 namespace accelcal {
 
@@ -98,11 +99,12 @@ std::string local_bus_address(const std::string& device_id) {
 class IioAccelDevice : public AccelDevice {
   public:
     IioAccelDevice(ContextPtr context, iio_device* device, std::array<iio_channel*, 3> channels,
-                   DeviceInfo info)
+                   DeviceInfo info, bool local)
         : context_(std::move(context)),
           device_(device),
           channels_(channels),
-          info_(std::move(info)) {}
+          info_(std::move(info)),
+          local_(local) {}
 
     const DeviceInfo& info() const override { return info_; }
 
@@ -200,6 +202,13 @@ class IioAccelDevice : public AccelDevice {
     }
     SamplingPath sampling_path() const override { return path_; }
     std::string sampling_note() const override { return fallback_reason_; }
+    Result<std::string> reclaim_buffer() override {
+        // Over iiod the server holds the device and frees a dead client's buffer itself.
+        if (!local_) {
+            return std::string{};
+        }
+        return recover_stale_buffer(SystemRoots{}, info_.id, ::getpid());
+    }
 
   private:
     // An attribute of the accel channels (shared by type) or, failing that, of the device,
@@ -438,6 +447,7 @@ class IioAccelDevice : public AccelDevice {
     DeviceInfo info_;
     SamplingPath path_ = SamplingPath::buffer;
     std::string fallback_reason_;
+    bool local_;
 };
 
 std::optional<std::array<iio_channel*, 3>> accel_channels(iio_device* device) {
@@ -506,7 +516,7 @@ class IioContext : public DeviceContext {
                               fmt::format("\"{}\" has no accel_x/y/z channels", selector));
         }
         return std::unique_ptr<AccelDevice>(std::make_unique<IioAccelDevice>(
-            context_, device, *channels, describe(device, local_)));
+            context_, device, *channels, describe(device, local_), local_));
     }
 
   private:
