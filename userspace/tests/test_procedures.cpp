@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -264,13 +265,24 @@ TEST_CASE("flat refuses the wrong face", "[procedures][flat]") {
     CHECK(bench.device.calibbias_history.empty());
 }
 
-TEST_CASE("an offset beyond the register is refused with axis and value", "[procedures][range]") {
+namespace {
+
+bool has_note(const CalibrationRecord& record, const std::string& text) {
+    return std::any_of(record.notes.begin(), record.notes.end(),
+                       [&](const std::string& n) { return n.find(text) != std::string::npos; });
+}
+
+}  // namespace
+
+TEST_CASE("an offset beyond the register is a FAIL record naming axis and value",
+          "[procedures][range]") {
     Bench bench(12, 14);
     bench.device.physics.bias_g = {0.01, 0.3, 0.0};
     auto record = run_flat(bench.env(), bench.options, bench.persist);
-    REQUIRE_FALSE(record.ok());
-    CHECK(record.error().kind == ErrorKind::range);
-    CHECK(record.error().message.find("axis Y needs an offset of -30") != std::string::npos);
+    REQUIRE(record.ok());
+    CHECK_FALSE(record->pass);
+    CHECK(has_note(*record, "axis Y needs an offset of -30"));
+    CHECK(bench.persisted == 0);
     CHECK(bench.device.calibbias_history.empty());
 }
 
@@ -575,9 +587,9 @@ TEST_CASE("an offset beyond the register's reach is refused at once, not timed o
     bench.options.timeout = std::chrono::milliseconds(60000);
     const auto start = std::chrono::steady_clock::now();
     auto record = run_flat(bench.env(), bench.options, bench.persist);
-    REQUIRE_FALSE(record.ok());
-    CHECK(record.error().kind == ErrorKind::range);
-    CHECK(record.error().message.find("axis Z needs an offset of -31") != std::string::npos);
+    REQUIRE(record.ok());
+    CHECK_FALSE(record->pass);
+    CHECK(has_note(*record, "axis Z needs an offset of -31"));
     CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(20));
     CHECK(bench.device.calibbias_history.empty());
 }

@@ -2,8 +2,11 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <iostream>
@@ -47,6 +50,28 @@ struct CommandOptions {
     std::string method = "midpoint";
     bool restore_if_present = false;
 };
+
+// A number that is finite, above 0 and at most `max`: refuses inf, nan, 0 and negatives.
+CLI::Validator finite_positive(const std::string& option, double max) {
+    return CLI::Validator(
+        [option, max](std::string& text) -> std::string {
+            double value = 0.0;
+            try {
+                std::size_t used = 0;
+                value = std::stod(text, &used);
+                if (used != text.size()) {
+                    return fmt::format("{} {}: not a number", option, text);
+                }
+            } catch (const std::exception&) {
+                return fmt::format("{} {}: not a number", option, text);
+            }
+            if (!std::isfinite(value) || value <= 0.0 || value > max) {
+                return fmt::format("{} {}: must be above 0 and at most {}", option, text, max);
+            }
+            return {};
+        },
+        fmt::format("(0, {}]", max));
+}
 
 int exit_code_for(const Error& error) {
     switch (error.kind) {
@@ -108,69 +133,99 @@ class TerminalFeedback : public Feedback {
     bool in_progress_ = false;
 };
 
-// Where results go: a table or JSON on stdout, errors on stderr, and --log lines.
+// Where results go: a table or JSON on stdout, errors on stderr, and --log lines. Every
+// record carries the schema version, the command that ran and the device object.
 class Reporter {
   public:
-    explicit Reporter(const GlobalOptions& global) : global_(global) {}
+    Reporter(const GlobalOptions& global, std::string command, const DeviceInfo& device)
+        : global_(global), command_(std::move(command)), device_(device) {}
+
+    // Whether --log can be appended to: checked before the device is touched.
+    Result<void> check_log() const {
+        if (global_.log_file.empty()) {
+            return success();
+        }
+        std::ofstream log(global_.log_file, std::ios::app);
+        if (!log) {
+            return make_error(ErrorKind::usage,
+                              fmt::format("--log {}: cannot be opened for appending: {}",
+                                          global_.log_file, std::strerror(errno)));
+        }
+        return success();
+    }
 
     int record(const CalibrationRecord& record) const {
-        const nlohmann::json doc = to_json(record);
+        const nlohmann::json doc = stamped(to_json(record));
         if (global_.json) {
             std::cout << doc.dump(2) << std::endl;
         } else {
             std::cout << render_table(record);
         }
-        append_log(doc);
-        return record.pass ? exit_pass : exit_limits_failed;
+        return logged(doc, record.pass ? exit_pass : exit_limits_failed);
     }
 
     // A register write outside a procedure (reset, restore): `text` for the tty.
     int action(const nlohmann::json& doc, const std::string& text) const {
+        const nlohmann::json out = stamped(doc);
         if (global_.json) {
-            std::cout << doc.dump(2) << std::endl;
+            std::cout << out.dump(2) << std::endl;
         } else {
             std::cout << text;
         }
-        append_log(doc);
-        return exit_pass;
+        return logged(out, exit_pass);
     }
 
-    int error(const Error& error, const std::string& device_key) const {
+    int error(const Error& error) const {
         const int code = exit_code_for(error);
         std::cerr << "iio-accel-cal: " << error.message << std::endl;
-        nlohmann::json doc{{"pass", false},
-                           {"error", error.message},
-                           {"exit_code", code},
-                           {"serial", global_.serial},
-                           {"device", device_key},
-                           {"tool_version", IIO_ACCEL_CAL_VERSION},
-                           {"timestamp", utc_timestamp()}};
+        const nlohmann::json doc = stamped({{"pass", false},
+                                            {"error", error.message},
+                                            {"exit_code", code},
+                                            {"serial", global_.serial},
+                                            {"tool_version", IIO_ACCEL_CAL_VERSION},
+                                            {"timestamp", utc_timestamp()}});
         if (global_.json) {
             std::cout << doc.dump(2) << std::endl;
         }
-        append_log(doc);
-        return code;
+        return logged(doc, code);
     }
 
   private:
-    void append_log(const nlohmann::json& doc) const {
+    nlohmann::json stamped(nlohmann::json doc) const {
+        doc["schema_version"] = record_schema_version;
+        doc["command"] = command_;
+        doc["device"] = to_json(device_);
+        return doc;
+    }
+
+    // A log line that cannot be written fails the run: the line would lose the result.
+    int logged(const nlohmann::json& doc, int code) const {
         if (global_.log_file.empty()) {
-            return;
+            return code;
         }
         std::ofstream log(global_.log_file, std::ios::app);
         log << doc.dump() << "\n";
+        log.flush();
         if (!log) {
-            std::cerr << "iio-accel-cal: cannot append to " << global_.log_file << std::endl;
+            std::cerr << "iio-accel-cal: cannot append the result to " << global_.log_file
+                      << std::endl;
+            return code == exit_pass || code == exit_limits_failed ? exit_store_error : code;
         }
+        return code;
     }
 
     const GlobalOptions& global_;
+    std::string command_;
+    const DeviceInfo& device_;
 };
 
 class Command {
   public:
-    Command(const GlobalOptions& global, const CancelToken& cancel)
-        : global_(global), cancel_(cancel), reporter_(global), store_(global.store_dir) {}
+    Command(const GlobalOptions& global, const CancelToken& cancel, std::string command_line)
+        : global_(global),
+          cancel_(cancel),
+          reporter_(global, std::move(command_line), info_),
+          store_(global.store_dir) {}
 
     int run(const std::string& name, const CommandOptions& options) {
         auto limits = load_limits();
@@ -178,6 +233,9 @@ class Command {
             return report_error(limits.error());
         }
         limits_ = *limits;
+        if (auto log = reporter_.check_log(); !log) {
+            return report_error(log.error());
+        }
         // Bad arguments are reported before the device is touched.
         auto procedure_options = make_procedure_options(options);
         if (!procedure_options) {
@@ -359,7 +417,7 @@ class Command {
     }
 
     int emit(const CalibrationRecord& record) { return reporter_.record(record); }
-    int report_error(const Error& error) { return reporter_.error(error, info_.store_key); }
+    int report_error(const Error& error) { return reporter_.error(error); }
 
     int list() {
         auto context = open_iio_context(global_.uri);
@@ -369,11 +427,7 @@ class Command {
         nlohmann::json devices = nlohmann::json::array();
         for (const DeviceInfo& d : (*context)->accelerometers()) {
             if (global_.json) {
-                devices.push_back({{"id", d.id},
-                                   {"name", d.name},
-                                   {"label", d.label},
-                                   {"bus_address", d.bus_address},
-                                   {"store_key", d.store_key}});
+                devices.push_back(to_json(d));
             } else {
                 std::cout << fmt::format("{}\t{}\t{}\t{}\n", d.id, d.name,
                                          d.label.empty() ? "-" : d.label, d.store_key);
@@ -400,12 +454,7 @@ class Command {
         }
         auto saved = store_.load(info_.store_key);
         auto state = store_.load_six_state(info_.store_key);
-        nlohmann::json doc{{"device",
-                            {{"id", info_.id},
-                             {"name", info_.name},
-                             {"label", info_.label},
-                             {"bus_address", info_.bus_address},
-                             {"store_key", info_.store_key}}},
+        nlohmann::json doc{{"device", to_json(info_)},
                            {"scale", *scale},
                            {"sampling_frequency", *odr},
                            {"calibbias_lsb", {(*calibbias)[0], (*calibbias)[1], (*calibbias)[2]}},
@@ -509,7 +558,6 @@ class Command {
 
     nlohmann::json action_record(const std::string& what) const {
         return {{"procedure", what},
-                {"device", info_.store_key},
                 {"serial", global_.serial},
                 {"timestamp", utc_timestamp()},
                 {"tool_version", IIO_ACCEL_CAL_VERSION},
@@ -576,10 +624,13 @@ int run_cli(int argc, char** argv, const CancelToken& cancel) {
                    "samples per measurement (default: from the measured noise, so it adds at "
                    "most 0.2 mg at 3 sigma)")
         ->check(CLI::Range(std::size_t{16}, std::size_t{1000000}));
-    app.add_option("--odr", global.odr, "sampling frequency to calibrate at, Hz (default 100)");
+    app.add_option("--odr", global.odr,
+                   "sampling frequency to calibrate at, Hz, one the device lists (default: "
+                   "the fastest it offers, 800 Hz on these parts)")
+        ->check(finite_positive("--odr", 1e6));
     app.add_option("--timeout", global.timeout_s,
-                   "seconds to wait for a still board or a face (default 60)")
-        ->check(CLI::PositiveNumber);
+                   "seconds to wait for a still board or a face, at most 86400 (default 60)")
+        ->check(finite_positive("--timeout", 86400.0));
 
     app.add_subcommand("list", "list the IIO accelerometers in the context");
     auto* flat = app.add_subcommand(
@@ -618,7 +669,11 @@ int run_cli(int argc, char** argv, const CancelToken& cancel) {
         return rc == 0 ? exit_pass : exit_usage;
     }
     const std::string name = app.get_subcommands().front()->get_name();
-    Command command(global, cancel);
+    std::string command_line;
+    for (int k = 1; k < argc; ++k) {
+        command_line += (k > 1 ? " " : "") + std::string(argv[k]);
+    }
+    Command command(global, cancel, command_line);
     return command.run(name, options);
 }
 

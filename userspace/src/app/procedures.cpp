@@ -319,6 +319,22 @@ Result<SampleStats> check_write(const WriteCheck& check, const Triple& registers
     return after;
 }
 
+// An offset the register cannot reach is the board's defect, not the procedure's: a
+// measured FAIL record (exit 1) that names the axis and the value, with nothing written.
+Result<CalibrationRecord> beyond_reach(Session& session, CalibrationRecord record, const Error& why,
+                                       const Measurements& measured, const Limits& limits) {
+    record.checks = check_limits(measured, limits);
+    record.checks.push_back(LimitCheck{"offset_within_register", 1.0, 0.0, false});
+    record.notes = session.final_notes();
+    record.notes.push_back(why.message);
+    record.device_time_s = session.device_time_s();
+    record.pass = false;
+    if (auto r = session.abandon(); !r) {
+        return r.error();
+    }
+    return record;
+}
+
 enum class FlatKind { flat, zero };
 
 Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const ProcedureOptions& options,
@@ -375,6 +391,11 @@ Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const Procedure
     record.part_offset_g = remove_register_offset(record.as_found_offset_g, session.as_found());
 
     auto target = registers_nulling(record.as_found_offset_g, session.as_found());
+    if (!target && target.error().kind == ErrorKind::range && kind == FlatKind::flat) {
+        const Measurements measured{record.part_offset_g, record.noise_g, std::nullopt,
+                                    std::nullopt};
+        return beyond_reach(session, std::move(record), target.error(), measured, options.limits);
+    }
     if (!target) {
         return session.fail(target.error());
     }
@@ -473,6 +494,11 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
                                   ? "offsets from the midpoint of +1 g and -1 g"
                                   : "offsets from the mean of the four 0 g faces");
     auto target = registers_nulling(part_offset, {0, 0, 0});
+    if (!target && target.error().kind == ErrorKind::range) {
+        const Measurements measured{part_offset, record.noise_g, std::nullopt,
+                                    solution->sensitivity};
+        return beyond_reach(session, std::move(record), target.error(), measured, options.limits);
+    }
     if (!target) {
         return session.fail(target.error());
     }

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -48,6 +49,46 @@ auto retry_while_busy(Access access) {
     }
     return rc;
 }
+
+// Sends what is written to stderr meanwhile to a temporary file and hands it back.
+class StderrCapture {
+  public:
+    StderrCapture() : file_(std::tmpfile()), saved_(file_ ? ::dup(STDERR_FILENO) : -1) {
+        if (saved_ >= 0) {
+            std::fflush(stderr);
+            ::dup2(::fileno(file_), STDERR_FILENO);
+        }
+    }
+    StderrCapture(const StderrCapture&) = delete;
+    StderrCapture& operator=(const StderrCapture&) = delete;
+    ~StderrCapture() { (void)finish(); }
+
+    // Restores stderr; the captured text the first time, empty after.
+    std::string finish() const {
+        std::string text;
+        if (saved_ >= 0 && !done_) {
+            std::fflush(stderr);
+            ::dup2(saved_, STDERR_FILENO);
+            ::close(saved_);
+            std::rewind(file_);
+            std::array<char, 512> chunk{};
+            std::size_t got = 0;
+            while ((got = std::fread(chunk.data(), 1, chunk.size(), file_)) > 0) {
+                text.append(chunk.data(), got);
+            }
+        }
+        if (file_ != nullptr && !done_) {
+            std::fclose(file_);
+        }
+        done_ = true;
+        return text;
+    }
+
+  private:
+    std::FILE* file_;
+    int saved_;
+    mutable bool done_ = false;
+};
 
 std::string errno_text(long code) {
     std::array<char, 256> text{};
@@ -358,9 +399,22 @@ class IioAccelDevice : public AccelDevice {
             std::clamp<std::size_t>(static_cast<std::size_t>(odr / 8), 4, 128);
         const auto timeout_ms = static_cast<unsigned int>(std::max(2000.0, 4000.0 * chunk / odr));
         (void)iio_context_set_timeout(context_.get(), timeout_ms);
-        BufferPtr buffer(iio_device_create_buffer(device_, std::min(chunk, count), false));
+        BufferPtr buffer;
+        int create_errno = 0;
+        {
+            // libiio's local backend warns on stderr at every buffer it opens without the
+            // kernel's high-speed (mmap) interface: the operator hears it once a run.
+            const StderrCapture capture;
+            buffer.reset(iio_device_create_buffer(device_, std::min(chunk, count), false));
+            create_errno = errno;
+            const std::string said = capture.finish();
+            if (!said.empty() && said != libiio_said_) {
+                std::fputs(said.c_str(), stderr);
+                libiio_said_ = said;
+            }
+        }
         if (!buffer) {
-            return device_error("creating a buffer", errno);
+            return device_error("creating a buffer", create_errno);
         }
         std::size_t delivered = 0;
         while (delivered < count) {
@@ -448,6 +502,7 @@ class IioAccelDevice : public AccelDevice {
     SamplingPath path_ = SamplingPath::buffer;
     std::string fallback_reason_;
     bool local_;
+    std::string libiio_said_;  // what libiio last printed while opening a buffer
 };
 
 std::optional<std::array<iio_channel*, 3>> accel_channels(iio_device* device) {
@@ -504,7 +559,31 @@ class IioContext : public DeviceContext {
             }
             device = iio_context_find_device(context_.get(), found.front().id.c_str());
         } else {
-            device = iio_context_find_device(context_.get(), std::string(selector).c_str());
+            // libiio takes the first device whose id, name or label matches: two boards of
+            // one type (or one label) would make that whichever probed first.
+            std::vector<std::string> matches;
+            const unsigned int n = iio_context_get_devices_count(context_.get());
+            for (unsigned int i = 0; i < n; ++i) {
+                iio_device* candidate = iio_context_get_device(context_.get(), i);
+                if (iio_device_is_trigger(candidate)) {
+                    continue;
+                }
+                const DeviceInfo d = describe(candidate, local_);
+                if (d.id == selector || d.name == selector || d.label == selector) {
+                    matches.push_back(d.id);
+                    device = candidate;
+                }
+            }
+            if (matches.size() > 1) {
+                std::string ids;
+                for (const std::string& id : matches) {
+                    ids += (ids.empty() ? "" : ", ") + id;
+                }
+                return make_error(ErrorKind::usage,
+                                  fmt::format("-d {} matches {} devices ({}): choose one by id "
+                                              "or label",
+                                              selector, matches.size(), ids));
+            }
         }
         if (device == nullptr) {
             return make_error(ErrorKind::usage,
