@@ -45,7 +45,6 @@ target_link_libraries(accelcal_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json
 add_library(accelcal_app STATIC
   src/device/fake_device.cpp
   src/device/identity.cpp
-  src/device/stale_buffer.cpp
   src/app/procedures.cpp
   src/app/safety.cpp
   src/app/store.cpp
@@ -74,7 +73,6 @@ if(ACCELCAL_UNIT_TESTS)
     tests/test_limits_record.cpp
     tests/test_store.cpp
     tests/test_store_files.cpp
-    tests/test_stale_buffer.cpp
     tests/test_procedures.cpp)
   target_link_libraries(unit-tests PRIVATE accelcal_app Catch2::Catch2WithMain)
   set_target_properties(unit-tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

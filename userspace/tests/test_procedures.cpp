@@ -1,4 +1,3 @@
-#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -8,7 +7,6 @@
 
 #include "accelcal/conversions.hpp"
 #include "app/procedures.hpp"
-#include "app/sampling.hpp"
 #include "device/fake_device.hpp"
 
 using namespace accelcal;
@@ -123,10 +121,8 @@ TEST_CASE("flat spends its samples once: still windows and the check count towar
     CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
     // 50 Hz in the fake: 12-sample windows, of which the judge needs 3 to agree. Before the
     // estimate was shared, the re-measurement alone took samples_per_face again.
-    // Each check after a write also reads and drops what the part held from before it.
     const std::size_t window = 12;
-    const std::size_t dropped = samples_held_before_write * (record->faces.size() - 1);
-    CHECK(bench.device.samples_taken() <= record->samples_per_face + window + dropped);
+    CHECK(bench.device.samples_taken() <= record->samples_per_face + window);
     CHECK(bench.device.samples_taken() >= record->samples_per_face);
     // The as-found average, then the shorter check after the write.
     REQUIRE(record->faces.size() >= 2);
@@ -265,24 +261,13 @@ TEST_CASE("flat refuses the wrong face", "[procedures][flat]") {
     CHECK(bench.device.calibbias_history.empty());
 }
 
-namespace {
-
-bool has_note(const CalibrationRecord& record, const std::string& text) {
-    return std::any_of(record.notes.begin(), record.notes.end(),
-                       [&](const std::string& n) { return n.find(text) != std::string::npos; });
-}
-
-}  // namespace
-
-TEST_CASE("an offset beyond the register is a FAIL record naming axis and value",
-          "[procedures][range]") {
+TEST_CASE("an offset beyond the register is refused with axis and value", "[procedures][range]") {
     Bench bench(12, 14);
     bench.device.physics.bias_g = {0.01, 0.3, 0.0};
     auto record = run_flat(bench.env(), bench.options, bench.persist);
-    REQUIRE(record.ok());
-    CHECK_FALSE(record->pass);
-    CHECK(has_note(*record, "axis Y needs an offset of -30"));
-    CHECK(bench.persisted == 0);
+    REQUIRE_FALSE(record.ok());
+    CHECK(record.error().kind == ErrorKind::range);
+    CHECK(record.error().message.find("axis Y needs an offset of -30") != std::string::npos);
     CHECK(bench.device.calibbias_history.empty());
 }
 
@@ -457,162 +442,4 @@ TEST_CASE("LNOISE is used while measuring and put back after", "[procedures][set
     CHECK(seen_low_noise);
     CHECK_FALSE(*bench.device.low_noise());
     CHECK(*bench.device.scale() == (*bench.device.scale_available())[2]);
-}
-
-namespace {
-
-// A typical part (inside the facts' +-2.6 % sensitivity and +-1 % cross-axis) whose fixture
-// holds each face a little off vertical.
-void make_typical_part(FakeDevice& device) {
-    device.physics.bias_g = {0.045, -0.062, 0.038};
-    device.physics.gain = {1.015, 0.988, 1.021};
-    device.physics.cross[0] = {0.0, 0.004, -0.006};
-    device.physics.cross[1] = {0.005, 0.0, 0.008};
-    device.physics.cross[2] = {-0.003, 0.007, 0.0};
-}
-
-// `face` tilted by a few tenths of a degree, differently on each face.
-Vec3 tilted_gravity(const Face& face) {
-    const double tilt = (0.2 + 0.05 * static_cast<double>(face_index(face))) * 3.14159265 / 180;
-    Vec3 g = face.gravity();
-    const std::size_t a = (index(face.axis) + 1) % 3;
-    const std::size_t b = (index(face.axis) + 2) % 3;
-    g[a] = std::sin(tilt);
-    g[b] = -0.5 * std::sin(tilt);
-    const double n = norm(g);
-    return {g[0] / n, g[1] / n, g[2] / n};
-}
-
-}  // namespace
-
-TEST_CASE("six-position fixture mode passes a typical part on a tilted fixture",
-          "[procedures][six]") {
-    const int bits = GENERATE(14, 12, 10);
-    Bench bench(bits, 31);
-    make_typical_part(bench.device);
-    bench.device.physics.noise_g = bits == 10 ? 0.003 : 0.001;
-    std::optional<SixPositionState> state;
-    const std::array<Face, 6> order{Face{Axis::z, +1}, Face{Axis::z, -1}, Face{Axis::x, +1},
-                                    Face{Axis::x, -1}, Face{Axis::y, +1}, Face{Axis::y, -1}};
-    for (std::size_t k = 0; k < order.size(); ++k) {
-        bench.device.physics.gravity_g = tilted_gravity(order[k]);
-        auto step = run_six_fixture(bench.env(), bench.options, order[k], state, bench.persist);
-        INFO((step.ok() ? std::string{} : step.error().message));
-        REQUIRE(step.ok());
-        state = step->state;
-        if (k == 5) {
-            CHECK(step->complete);
-            CHECK(step->record.pass);
-        }
-    }
-    CHECK(bench.persisted == 1);
-    CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
-}
-
-TEST_CASE("six-position operator mode passes a typical part verified on a tilted face",
-          "[procedures][six]") {
-    Bench bench(14, 32);
-    make_typical_part(bench.device);
-    const std::array<Face, 6> order{Face{Axis::x, +1}, Face{Axis::x, -1}, Face{Axis::y, +1},
-                                    Face{Axis::y, -1}, Face{Axis::z, -1}, Face{Axis::z, +1}};
-    bench.device.on_sample = [&](std::size_t n, FakeDevice::Physics& p) {
-        p.gravity_g = tilted_gravity(order[std::min<std::size_t>(n / 3000, 5)]);
-    };
-    bench.options.samples = 500;
-    auto record = run_six_operator(bench.env(), bench.options, bench.persist);
-    INFO((record.ok() ? std::string{} : record.error().message));
-    REQUIRE(record.ok());
-    CHECK(record->pass);
-    CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
-}
-
-TEST_CASE("verify after six-position takes the saved sensitivity out of the vertical axis",
-          "[procedures][verify]") {
-    Bench bench(14, 33);
-    bench.device.physics.gain = {1.0, 1.0, 1.012};
-    bench.options.limits.max_residual_mg = 2.0;
-    auto plain = run_verify(bench.env(), bench.options);
-    REQUIRE(plain.ok());
-    CHECK_FALSE(plain->pass);  // 12 mg of gain error reads as residual without the sensitivity
-    bench.options.saved_sensitivity = Vec3{1.0, 1.0, 1.012};
-    auto record = run_verify(bench.env(), bench.options);
-    INFO((record.ok() ? std::string{} : record.error().message));
-    REQUIRE(record.ok());
-    CHECK(record->pass);
-    CHECK(max_abs_mg(*record->residual_g) <= 0.5);
-}
-
-TEST_CASE("the check after a write ignores samples converted before it",
-          "[procedures][flat][six]") {
-    const int bits = GENERATE(14, 10);
-    Bench bench(bits, 34);
-    bench.device.physics.bias_g = {0.106, -0.09, 0.07};
-    bench.device.physics.noise_g = bits == 10 ? 0.003 : 0.001;
-    bench.device.stale_samples_after_write = 32;
-    auto record = run_flat(bench.env(), bench.options, bench.persist);
-    INFO((record.ok() ? std::string{} : record.error().message));
-    REQUIRE(record.ok());
-    CHECK(record->pass);
-    CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
-}
-
-namespace {
-
-struct CountingFeedback : Feedback {
-    std::vector<std::string> statuses;
-    void prompt(std::string_view) override {}
-    void status(std::string_view message) override { statuses.emplace_back(message); }
-    void progress(std::string_view, std::size_t, std::size_t) override {}
-};
-
-}  // namespace
-
-TEST_CASE("a typical part with a big offset is still, not accelerating", "[procedures][flat]") {
-    const int bits = GENERATE(14, 12, 10);
-    Bench bench(bits, 35);
-    // 1.205 g: 170 mg of offset and 2.6 % of gain on Z, which flat reads as 196 mg.
-    bench.device.physics.bias_g = {0.12, -0.08, 0.17};
-    bench.device.physics.gain = {1.0, 1.0, 1.026};
-    bench.device.physics.noise_g = bits == 10 ? 0.003 : 0.001;
-    auto record = run_flat(bench.env(), bench.options, bench.persist);
-    INFO((record.ok() ? std::string{} : record.error().message));
-    REQUIRE(record.ok());
-    CHECK(record->pass);
-}
-
-TEST_CASE("an offset beyond the register's reach is refused at once, not timed out",
-          "[procedures][range]") {
-    Bench bench(14, 36);
-    bench.device.physics.bias_g = {0.02, 0.01, 0.31};
-    bench.options.timeout = std::chrono::milliseconds(60000);
-    const auto start = std::chrono::steady_clock::now();
-    auto record = run_flat(bench.env(), bench.options, bench.persist);
-    REQUIRE(record.ok());
-    CHECK_FALSE(record->pass);
-    CHECK(has_note(*record, "axis Z needs an offset of -31"));
-    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(20));
-    CHECK(bench.device.calibbias_history.empty());
-}
-
-TEST_CASE("waiting messages name what is waited for and the time left, twice a second at most",
-          "[procedures][motion]") {
-    Bench bench(14, 37);
-    CountingFeedback feedback;
-    bench.device.physics.vibration_g = 0.05;
-    bench.options.timeout = std::chrono::milliseconds(1200);
-    const auto start = std::chrono::steady_clock::now();
-    auto record =
-        run_flat(ProcedureEnv{bench.device, feedback, bench.cancel}, bench.options, bench.persist);
-    const double elapsed_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    REQUIRE_FALSE(record.ok());
-    std::size_t waits = 0;
-    for (const std::string& s : feedback.statuses) {
-        if (s.rfind("waiting for the board", 0) == 0) {
-            ++waits;
-            CHECK(s.find(" s left): vibrating") != std::string::npos);
-        }
-    }
-    CHECK(waits >= 1);
-    CHECK(static_cast<double>(waits) <= 1.0 + 2.0 * elapsed_s);
 }

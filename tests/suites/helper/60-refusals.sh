@@ -24,7 +24,7 @@ sim_set 0 vibration 0 0
 SAMPLES=256
 sim_set 0 bias_ug 12000 -300000 4000
 run_cal /tmp/r.log -d mma8451 --samples $SAMPLES flat
-check_eq "bias beyond the register: a board defect, a FAIL record, exits 1" 1 $?
+check_eq "bias beyond the register: exits 4" 4 $?
 check "bias beyond the register: axis and value" grep -Eq "axis Y needs an offset of \+(299|300)\.[0-9] mg" /tmp/r.log
 check_eq "bias beyond the register: no register written" 0 "$(off_writes 0)"
 sim_set 0 bias_ug 0 0 0

@@ -191,36 +191,3 @@ mainline_detach_pair() {
 	modprobe -r mma8452
 	sim_unload
 }
-
-# typical_board IDX SEED: sets part IDX to a typical board drawn from SEED: gain error
-# 1 to 2.6 % and cross-axis coupling 0.2 to 1 % on every axis (random signs), the facts'
-# typical figures at their edge; logs what it set.
-typical_board() {
-	local _g _c
-	_g=$(awk -v s="$2" 'BEGIN { srand(s)
-		for (i = 0; i < 3; i++) printf "%d%s", (rand() < 0.5 ? -1 : 1) * (10000 + 16000 * rand()), i < 2 ? " " : "\n" }')
-	_c=$(awk -v s="$2" 'BEGIN { srand(s + 7919)
-		for (i = 0; i < 6; i++) printf "%d%s", (rand() < 0.5 ? -1 : 1) * (2000 + 8000 * rand()), i < 5 ? " " : "\n" }')
-	sim_set "$1" gain_ppm $_g || return 1
-	sim_set "$1" cross_ppm $_c || return 1
-	log "typical board $1 (seed $2): gain_ppm $_g, cross_ppm $_c"
-}
-
-# tilted_face FACE SEED: the gravity vector in micro-g of FACE up on a fixture that holds it
-# up to 0.5 degrees off vertical, the tilt drawn from SEED and FACE. The guest's awk has no
-# sin or cos: their series to the third order, exact to 1e-10 at 0.5 degrees.
-tilted_face() {
-	awk -v f="$1" -v s="$2" 'function sn(x) { return x - x * x * x / 6 }
-	function cs(x) { return 1 - x * x / 2 + x * x * x * x / 24 }
-	BEGIN {
-		srand(s * 7 + index("+X-X+Y-Y+Z-Z", f))
-		a = (2 * rand() - 1) * 0.5 * 3.14159265 / 180
-		b = (2 * rand() - 1) * 0.5 * 3.14159265 / 180
-		axis = index("XYZ", substr(f, 2, 1)) - 1
-		sign = substr(f, 1, 1) == "-" ? -1 : 1
-		v[axis] = sign * cs(a) * cs(b)
-		v[(axis + 1) % 3] = sn(a)
-		v[(axis + 2) % 3] = cs(a) * sn(b)
-		printf "%d %d %d\n", v[0] * 1e6, v[1] * 1e6, v[2] * 1e6
-	}'
-}

@@ -21,22 +21,17 @@ nlohmann::json triple_json(const Triple& t) {
 
 }  // namespace
 
-nlohmann::json to_json(const DeviceInfo& device) {
-    return {{"id", device.id},
-            {"name", device.name},
-            {"label", device.label},
-            {"bus_address", device.bus_address},
-            {"store_key", device.store_key}};
-}
-
 nlohmann::json to_json(const CalibrationRecord& r) {
     nlohmann::json doc;
-    doc["schema_version"] = record_schema_version;
     doc["procedure"] = r.procedure;
     doc["tool_version"] = r.tool_version;
     doc["timestamp"] = r.timestamp;
     doc["serial"] = r.serial;
-    doc["device"] = to_json(r.device);
+    doc["device"] = {{"id", r.device.id},
+                     {"name", r.device.name},
+                     {"label", r.device.label},
+                     {"bus_address", r.device.bus_address},
+                     {"store_key", r.device.store_key}};
     doc["counts_per_g"] = r.counts_per_g;
     doc["as_found"] = {
         {"calibbias_lsb", triple_json(r.as_found_lsb)},

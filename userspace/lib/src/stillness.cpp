@@ -39,6 +39,11 @@ StillnessVerdict StillnessJudge::judge_against(const WindowStats& older,
 
 StillnessVerdict StillnessJudge::add_window(const WindowStats& window) {
     const double noise = max_of(window.stddev);
+    const double gravity = norm(window.mean);
+    if (std::fabs(gravity - 1.0) > config_.gravity_tolerance_g) {
+        recent_.clear();
+        return {false, fmt::format("accelerating: |g| = {:.3f} g", gravity)};
+    }
     if (noise > config_.max_noise_g) {
         recent_.clear();
         return {false, fmt::format("vibrating: noise {:.2f} mg over the limit {:.2f} mg",

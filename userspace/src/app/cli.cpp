@@ -2,11 +2,8 @@
 
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <iostream>
@@ -47,31 +44,9 @@ struct CommandOptions {
     std::string face = "+Z";
     std::string six_face;
     bool six_clear = false;
-    std::string method = "midpoint";
+    std::string method = "mean4";
     bool restore_if_present = false;
 };
-
-// A number that is finite, above 0 and at most `max`: refuses inf, nan, 0 and negatives.
-CLI::Validator finite_positive(const std::string& option, double max) {
-    return CLI::Validator(
-        [option, max](std::string& text) -> std::string {
-            double value = 0.0;
-            try {
-                std::size_t used = 0;
-                value = std::stod(text, &used);
-                if (used != text.size()) {
-                    return fmt::format("{} {}: not a number", option, text);
-                }
-            } catch (const std::exception&) {
-                return fmt::format("{} {}: not a number", option, text);
-            }
-            if (!std::isfinite(value) || value <= 0.0 || value > max) {
-                return fmt::format("{} {}: must be above 0 and at most {}", option, text, max);
-            }
-            return {};
-        },
-        fmt::format("(0, {}]", max));
-}
 
 int exit_code_for(const Error& error) {
     switch (error.kind) {
@@ -133,99 +108,69 @@ class TerminalFeedback : public Feedback {
     bool in_progress_ = false;
 };
 
-// Where results go: a table or JSON on stdout, errors on stderr, and --log lines. Every
-// record carries the schema version, the command that ran and the device object.
+// Where results go: a table or JSON on stdout, errors on stderr, and --log lines.
 class Reporter {
   public:
-    Reporter(const GlobalOptions& global, std::string command, const DeviceInfo& device)
-        : global_(global), command_(std::move(command)), device_(device) {}
-
-    // Whether --log can be appended to: checked before the device is touched.
-    Result<void> check_log() const {
-        if (global_.log_file.empty()) {
-            return success();
-        }
-        std::ofstream log(global_.log_file, std::ios::app);
-        if (!log) {
-            return make_error(ErrorKind::usage,
-                              fmt::format("--log {}: cannot be opened for appending: {}",
-                                          global_.log_file, std::strerror(errno)));
-        }
-        return success();
-    }
+    explicit Reporter(const GlobalOptions& global) : global_(global) {}
 
     int record(const CalibrationRecord& record) const {
-        const nlohmann::json doc = stamped(to_json(record));
+        const nlohmann::json doc = to_json(record);
         if (global_.json) {
             std::cout << doc.dump(2) << std::endl;
         } else {
             std::cout << render_table(record);
         }
-        return logged(doc, record.pass ? exit_pass : exit_limits_failed);
+        append_log(doc);
+        return record.pass ? exit_pass : exit_limits_failed;
     }
 
     // A register write outside a procedure (reset, restore): `text` for the tty.
     int action(const nlohmann::json& doc, const std::string& text) const {
-        const nlohmann::json out = stamped(doc);
         if (global_.json) {
-            std::cout << out.dump(2) << std::endl;
+            std::cout << doc.dump(2) << std::endl;
         } else {
             std::cout << text;
         }
-        return logged(out, exit_pass);
+        append_log(doc);
+        return exit_pass;
     }
 
-    int error(const Error& error) const {
+    int error(const Error& error, const std::string& device_key) const {
         const int code = exit_code_for(error);
         std::cerr << "iio-accel-cal: " << error.message << std::endl;
-        const nlohmann::json doc = stamped({{"pass", false},
-                                            {"error", error.message},
-                                            {"exit_code", code},
-                                            {"serial", global_.serial},
-                                            {"tool_version", IIO_ACCEL_CAL_VERSION},
-                                            {"timestamp", utc_timestamp()}});
+        nlohmann::json doc{{"pass", false},
+                           {"error", error.message},
+                           {"exit_code", code},
+                           {"serial", global_.serial},
+                           {"device", device_key},
+                           {"tool_version", IIO_ACCEL_CAL_VERSION},
+                           {"timestamp", utc_timestamp()}};
         if (global_.json) {
             std::cout << doc.dump(2) << std::endl;
         }
-        return logged(doc, code);
-    }
-
-  private:
-    nlohmann::json stamped(nlohmann::json doc) const {
-        doc["schema_version"] = record_schema_version;
-        doc["command"] = command_;
-        doc["device"] = to_json(device_);
-        return doc;
-    }
-
-    // A log line that cannot be written fails the run: the line would lose the result.
-    int logged(const nlohmann::json& doc, int code) const {
-        if (global_.log_file.empty()) {
-            return code;
-        }
-        std::ofstream log(global_.log_file, std::ios::app);
-        log << doc.dump() << "\n";
-        log.flush();
-        if (!log) {
-            std::cerr << "iio-accel-cal: cannot append the result to " << global_.log_file
-                      << std::endl;
-            return code == exit_pass || code == exit_limits_failed ? exit_store_error : code;
-        }
+        append_log(doc);
         return code;
     }
 
+  private:
+    void append_log(const nlohmann::json& doc) const {
+        if (global_.log_file.empty()) {
+            return;
+        }
+        std::ofstream log(global_.log_file, std::ios::app);
+        log << doc.dump() << "\n";
+        if (!log) {
+            std::cerr << "iio-accel-cal: cannot append to " << global_.log_file << std::endl;
+        }
+    }
+
     const GlobalOptions& global_;
-    std::string command_;
-    const DeviceInfo& device_;
 };
 
 class Command {
   public:
-    Command(const GlobalOptions& global, const CancelToken& cancel, std::string command_line)
-        : global_(global),
-          cancel_(cancel),
-          reporter_(global, std::move(command_line), info_),
-          store_(global.store_dir) {}
+    Command(const GlobalOptions& global, const CancelToken& cancel)
+        : global_(global), cancel_(cancel), reporter_(global), store_(global.store_dir) {}
 
     int run(const std::string& name, const CommandOptions& options) {
         auto limits = load_limits();
@@ -233,9 +178,6 @@ class Command {
             return report_error(limits.error());
         }
         limits_ = *limits;
-        if (auto log = reporter_.check_log(); !log) {
-            return report_error(log.error());
-        }
         // Bad arguments are reported before the device is touched.
         auto procedure_options = make_procedure_options(options);
         if (!procedure_options) {
@@ -275,15 +217,6 @@ class Command {
         if (!lock) {
             return report_error(lock.error());
         }
-        // No other run of ours holds it now: a buffer still enabled is a killed run's, or
-        // another program's.
-        auto reclaimed = device_->reclaim_buffer();
-        if (!reclaimed) {
-            return report_error(reclaimed.error());
-        }
-        if (!reclaimed->empty()) {
-            std::cerr << "iio-accel-cal: " << *reclaimed << std::endl;
-        }
         if (name == "reset") {
             return write_registers({0, 0, 0}, "reset");
         }
@@ -305,9 +238,6 @@ class Command {
             return finish(run_zero(env, *procedure_options, persist));
         }
         if (name == "verify") {
-            if (*saved) {
-                procedure_options->saved_sensitivity = (**saved).sensitivity;
-            }
             return finish(run_verify(env, *procedure_options));
         }
         if (name == "six") {
@@ -353,7 +283,7 @@ class Command {
         p.face = *face;
         p.timeout = std::chrono::milliseconds(static_cast<long>(global_.timeout_s * 1000));
         p.six_method =
-            options.method == "mean4" ? SixMethod::mean_of_zero_g_faces : SixMethod::midpoint;
+            options.method == "midpoint" ? SixMethod::midpoint : SixMethod::mean_of_zero_g_faces;
         p.serial = global_.serial;
         p.tool_version = IIO_ACCEL_CAL_VERSION;
         p.timestamp = utc_timestamp();
@@ -417,7 +347,7 @@ class Command {
     }
 
     int emit(const CalibrationRecord& record) { return reporter_.record(record); }
-    int report_error(const Error& error) { return reporter_.error(error); }
+    int report_error(const Error& error) { return reporter_.error(error, info_.store_key); }
 
     int list() {
         auto context = open_iio_context(global_.uri);
@@ -427,7 +357,11 @@ class Command {
         nlohmann::json devices = nlohmann::json::array();
         for (const DeviceInfo& d : (*context)->accelerometers()) {
             if (global_.json) {
-                devices.push_back(to_json(d));
+                devices.push_back({{"id", d.id},
+                                   {"name", d.name},
+                                   {"label", d.label},
+                                   {"bus_address", d.bus_address},
+                                   {"store_key", d.store_key}});
             } else {
                 std::cout << fmt::format("{}\t{}\t{}\t{}\n", d.id, d.name,
                                          d.label.empty() ? "-" : d.label, d.store_key);
@@ -454,7 +388,12 @@ class Command {
         }
         auto saved = store_.load(info_.store_key);
         auto state = store_.load_six_state(info_.store_key);
-        nlohmann::json doc{{"device", to_json(info_)},
+        nlohmann::json doc{{"device",
+                            {{"id", info_.id},
+                             {"name", info_.name},
+                             {"label", info_.label},
+                             {"bus_address", info_.bus_address},
+                             {"store_key", info_.store_key}}},
                            {"scale", *scale},
                            {"sampling_frequency", *odr},
                            {"calibbias_lsb", {(*calibbias)[0], (*calibbias)[1], (*calibbias)[2]}},
@@ -558,6 +497,7 @@ class Command {
 
     nlohmann::json action_record(const std::string& what) const {
         return {{"procedure", what},
+                {"device", info_.store_key},
                 {"serial", global_.serial},
                 {"timestamp", utc_timestamp()},
                 {"tool_version", IIO_ACCEL_CAL_VERSION},
@@ -624,13 +564,10 @@ int run_cli(int argc, char** argv, const CancelToken& cancel) {
                    "samples per measurement (default: from the measured noise, so it adds at "
                    "most 0.2 mg at 3 sigma)")
         ->check(CLI::Range(std::size_t{16}, std::size_t{1000000}));
-    app.add_option("--odr", global.odr,
-                   "sampling frequency to calibrate at, Hz, one the device lists (default: "
-                   "the fastest it offers, 800 Hz on these parts)")
-        ->check(finite_positive("--odr", 1e6));
+    app.add_option("--odr", global.odr, "sampling frequency to calibrate at, Hz (default 100)");
     app.add_option("--timeout", global.timeout_s,
-                   "seconds to wait for a still board or a face, at most 86400 (default 60)")
-        ->check(finite_positive("--timeout", 86400.0));
+                   "seconds to wait for a still board or a face (default 60)")
+        ->check(CLI::PositiveNumber);
 
     app.add_subcommand("list", "list the IIO accelerometers in the context");
     auto* flat = app.add_subcommand(
@@ -646,8 +583,8 @@ int run_cli(int argc, char** argv, const CancelToken& cancel) {
     six->add_option("--face", options.six_face, "fixture mode: the face up for this call");
     six->add_flag("--clear", options.six_clear, "discard the fixture-mode faces measured so far");
     six->add_option("--method", options.method,
-                    "offset from the midpoint of +1 g and -1 g (midpoint: a face's tilt "
-                    "cancels) or the mean of the four 0 g faces (mean4, the note's first)")
+                    "offset from the mean of the four 0 g faces (mean4) or the midpoint of "
+                    "+1 g and -1 g (midpoint)")
         ->check(CLI::IsMember({"mean4", "midpoint"}))
         ->capture_default_str();
     app.add_subcommand("zero",
@@ -669,11 +606,7 @@ int run_cli(int argc, char** argv, const CancelToken& cancel) {
         return rc == 0 ? exit_pass : exit_usage;
     }
     const std::string name = app.get_subcommands().front()->get_name();
-    std::string command_line;
-    for (int k = 1; k < argc; ++k) {
-        command_line += (k > 1 ? " " : "") + std::string(argv[k]);
-    }
-    Command command(global, cancel, command_line);
+    Command command(global, cancel);
     return command.run(name, options);
 }
 

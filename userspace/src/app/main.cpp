@@ -21,8 +21,6 @@ int main(int argc, char** argv) {
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, nullptr);
     sigaction(SIGTERM, &action, nullptr);
-    // A closed terminal is the operator leaving: the same rollback as Ctrl-C.
-    sigaction(SIGHUP, &action, nullptr);
     try {
         return accelcal::run_cli(argc, argv, cancel_token);
     } catch (const std::exception& e) {

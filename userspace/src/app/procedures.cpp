@@ -287,8 +287,7 @@ Result<SampleStats> check_write(const WriteCheck& check, const Triple& registers
                                 OffsetEstimate& estimate, std::vector<std::string>& notes) {
     const double quantum_g = 1.0 / check.ctx.counts_per_g;
     auto after = measure(check.ctx, check.samples,
-                         fmt::format("checking the write on face {}", check.face.name()), {},
-                         samples_held_before_write);
+                         fmt::format("checking the write on face {}", check.face.name()));
     if (!after) {
         return after.error();
     }
@@ -299,8 +298,7 @@ Result<SampleStats> check_write(const WriteCheck& check, const Triple& registers
             fmt::format("the check after the write was {:.3f} mg from the prediction "
                         "(noise explains {:.3f} mg): measured again in full",
                         max_abs(fit.difference_g) * 1e3, fit.tolerance_g * 1e3));
-        after = measure(check.ctx, check.full_samples, "measuring again after the write", {},
-                        samples_held_before_write);
+        after = measure(check.ctx, check.full_samples, "measuring again after the write");
         if (!after) {
             return after.error();
         }
@@ -317,22 +315,6 @@ Result<SampleStats> check_write(const WriteCheck& check, const Triple& registers
     }
     estimate.absorb(offset_on_face(check, *after), registers, after->count());
     return after;
-}
-
-// An offset the register cannot reach is the board's defect, not the procedure's: a
-// measured FAIL record (exit 1) that names the axis and the value, with nothing written.
-Result<CalibrationRecord> beyond_reach(Session& session, CalibrationRecord record, const Error& why,
-                                       const Measurements& measured, const Limits& limits) {
-    record.checks = check_limits(measured, limits);
-    record.checks.push_back(LimitCheck{"offset_within_register", 1.0, 0.0, false});
-    record.notes = session.final_notes();
-    record.notes.push_back(why.message);
-    record.device_time_s = session.device_time_s();
-    record.pass = false;
-    if (auto r = session.abandon(); !r) {
-        return r.error();
-    }
-    return record;
 }
 
 enum class FlatKind { flat, zero };
@@ -391,11 +373,6 @@ Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const Procedure
     record.part_offset_g = remove_register_offset(record.as_found_offset_g, session.as_found());
 
     auto target = registers_nulling(record.as_found_offset_g, session.as_found());
-    if (!target && target.error().kind == ErrorKind::range && kind == FlatKind::flat) {
-        const Measurements measured{record.part_offset_g, record.noise_g, std::nullopt,
-                                    std::nullopt};
-        return beyond_reach(session, std::move(record), target.error(), measured, options.limits);
-    }
     if (!target) {
         return session.fail(target.error());
     }
@@ -494,11 +471,6 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
                                   ? "offsets from the midpoint of +1 g and -1 g"
                                   : "offsets from the mean of the four 0 g faces");
     auto target = registers_nulling(part_offset, {0, 0, 0});
-    if (!target && target.error().kind == ErrorKind::range) {
-        const Measurements measured{part_offset, record.noise_g, std::nullopt,
-                                    solution->sensitivity};
-        return beyond_reach(session, std::move(record), target.error(), measured, options.limits);
-    }
     if (!target) {
         return session.fail(target.error());
     }
@@ -518,14 +490,14 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
         }
         face = *pose->face;
     }
-    // The face was measured moments ago: what it read then, apart from the offset, is what
-    // it reads now, with its sensitivity, cross-axis coupling and tilt, which one face cannot
-    // separate from an offset. Only the registers' step is checked against it.
-    const std::size_t k = face_index(face);
-    const Vec3 expected = *progress.part_readings[k] - part_offset;
+    // The vertical axis reads its own sensitivity, not 1 g: take that out of the residual.
+    Vec3 expected = face.gravity();
+    for (std::size_t i = 0; i < 3; ++i) {
+        expected[i] *= solution->sensitivity[i];
+    }
     const std::size_t samples = record.samples_per_face;
     const double noise_g = std::max({record.noise_g[0], record.noise_g[1], record.noise_g[2]});
-    OffsetEstimate estimate(part_offset, {0, 0, 0}, std::max<std::size_t>(progress.samples[k], 1));
+    OffsetEstimate estimate(part_offset, {0, 0, 0}, samples);
     const WriteCheck check{
         ctx, face, expected, noise_g, session.check_samples_for(noise_g, samples), samples};
     auto after = check_write(check, *target, estimate, session.notes());
@@ -585,21 +557,12 @@ Result<CalibrationRecord> run_verify(const ProcedureEnv& env, const ProcedureOpt
     record.samples_per_face = samples;
     record.faces.push_back(face_average(face, *stats));
     record.noise_g = stats->stddev();
-    Vec3 expected = face.gravity();
-    if (options.saved_sensitivity) {
-        const std::size_t v = index(face.axis);
-        expected[v] *= (*options.saved_sensitivity)[v];
-        session.notes().push_back(fmt::format(
-            "{} up; the vertical axis is expected to read the saved sensitivity {:.5f} g/g",
-            face.name(), (*options.saved_sensitivity)[v]));
-    } else {
-        session.notes().push_back(fmt::format(
-            "{} up; the vertical axis's residual includes its sensitivity error", face.name()));
-    }
-    record.as_found_offset_g = stats->mean() - expected;
+    record.as_found_offset_g = flat_offset(stats->mean(), face);
     record.part_offset_g = remove_register_offset(record.as_found_offset_g, session.as_found());
     record.residual_g = record.as_found_offset_g;
     record.as_left_lsb = session.as_found();
+    session.notes().push_back(fmt::format(
+        "{} up; the vertical axis's residual includes its sensitivity error", face.name()));
     record.checks = check_limits(
         Measurements{record.part_offset_g, record.noise_g, record.residual_g, std::nullopt},
         options.limits);

@@ -26,10 +26,7 @@ struct ProcedureOptions {
     std::optional<double> odr;           // default: 100 Hz where the device has it
     Face face{Axis::z, +1};
     std::chrono::milliseconds timeout{60000};
-    // The midpoint: a face's tilt enters it at second order, the four-face mean at first.
-    SixMethod six_method = SixMethod::midpoint;
-    // From a saved six-position calibration: verify expects the vertical axis to read this.
-    std::optional<Vec3> saved_sensitivity;
+    SixMethod six_method = SixMethod::mean_of_zero_g_faces;
     std::string serial;
     std::string tool_version;
     std::string timestamp;

@@ -8,8 +8,6 @@ namespace accelcal {
 
 namespace {
 
-constexpr auto status_interval = std::chrono::milliseconds(500);
-
 Vec3 to_g(const Triple& counts, int counts_per_g) {
     return {static_cast<double>(counts[0]) / counts_per_g,
             static_cast<double>(counts[1]) / counts_per_g,
@@ -26,13 +24,12 @@ StillnessConfig stillness_config(const SamplingContext& ctx) {
 }  // namespace
 
 Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::string_view what,
-                            SampleStats already, std::size_t skip) {
+                            SampleStats already) {
     if (already.count() >= count) {
         return already;
     }
     SampleStats total = already;
     const std::size_t wanted = count - already.count();
-    std::size_t skipped = 0;
     SampleStats window;
     StillnessJudge judge(stillness_config(ctx));
     std::optional<std::string> moved;
@@ -43,10 +40,6 @@ Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::
         }
         if (std::chrono::steady_clock::now() > deadline) {
             return make_error(ErrorKind::procedure, fmt::format("timed out while {}", what));
-        }
-        if (skipped < skip) {
-            ++skipped;
-            return success();
         }
         const Vec3 g = to_g(counts, ctx.counts_per_g);
         total.add(g);
@@ -66,9 +59,9 @@ Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::
         }
         return success();
     };
-    auto sampled = ctx.device.sample(wanted + skip, sink);
+    auto sampled = ctx.device.sample(wanted, sink);
     if (ctx.samples_taken != nullptr) {
-        *ctx.samples_taken += skipped + total.count() - already.count();
+        *ctx.samples_taken += total.count() - already.count();
     }
     if (!sampled) {
         return sampled.error();
@@ -81,7 +74,6 @@ Result<StillPose> wait_until_still(const SamplingContext& ctx, const PoseFilter&
     StillnessJudge judge(config);
     const auto deadline = std::chrono::steady_clock::now() + ctx.timeout;
     std::string last_reason;
-    std::optional<std::chrono::steady_clock::time_point> last_shown;
     std::deque<SampleStats> recent;
     while (true) {
         if (ctx.cancel.cancelled()) {
@@ -126,16 +118,10 @@ Result<StillPose> wait_until_still(const SamplingContext& ctx, const PoseFilter&
                 return pose;
             }
         }
-        // What it waits for and the time left, at most twice a second: a reason's figures
-        // change with every window.
-        const auto now = std::chrono::steady_clock::now();
-        if (reason != last_reason && (!last_shown || now - *last_shown >= status_interval)) {
-            const auto left = std::chrono::duration_cast<std::chrono::seconds>(deadline - now);
-            ctx.feedback.status(fmt::format("waiting for the board ({} s left): {}",
-                                            std::max<long>(0, left.count()), reason));
-            last_shown = now;
+        if (reason != last_reason) {
+            ctx.feedback.status(fmt::format("waiting for the board: {}", reason));
+            last_reason = reason;
         }
-        last_reason = reason;
     }
 }
 

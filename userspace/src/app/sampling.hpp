@@ -24,15 +24,10 @@ struct SamplingContext {
     std::size_t* samples_taken = nullptr;
 };
 
-// What a part can still deliver after a register write from conversions made before it: the
-// MMA8451Q's 32-sample FIFO, the output register and the conversion under way.
-constexpr std::size_t samples_held_before_write = 32 + 2;
-
 // Averages until `count` samples are in, counting those `already` holds; fails if the board
-// moves meanwhile (judged window by window). The first `skip` samples the device delivers are
-// read and dropped, in the same stream, so nothing converted before a write is averaged.
+// moves meanwhile (judged window by window).
 Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::string_view what,
-                            SampleStats already = {}, std::size_t skip = 0);
+                            SampleStats already = {});
 
 struct StillPose {
     Vec3 mean_g{};

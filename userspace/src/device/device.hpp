@@ -57,9 +57,6 @@ class AccelDevice {
     virtual SamplingPath sampling_path() const = 0;
     // Why sampling fell back to raw reads, if it did.
     virtual std::string sampling_note() const { return {}; }
-    // A buffer a killed run left enabled is disabled (and a note returned); one a live
-    // program holds is an error naming it. Backends that cannot tell return no note.
-    virtual Result<std::string> reclaim_buffer() { return std::string{}; }
 };
 
 class DeviceContext {

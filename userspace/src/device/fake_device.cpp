@@ -68,10 +68,6 @@ Result<void> FakeDevice::set_calibbias(Axis axis, int lsb) {
     if (lsb < off_register_min || lsb > off_register_max) {
         return make_error(ErrorKind::device, "calibbias out of range");
     }
-    if (stale_left_ == 0) {
-        stale_off_ = off_;
-    }
-    stale_left_ = stale_samples_after_write;
     off_[index(axis)] = lsb;
     calibbias_history.push_back(off_);
     return success();
@@ -101,17 +97,10 @@ Triple FakeDevice::next_sample() {
     ++samples_taken_;
     const int cpg = counts_per_g();
     const int limit = 1 << (bits_ - 1);
-    const Triple& off = stale_left_ > 0 ? stale_off_ : off_;
-    if (stale_left_ > 0) {
-        --stale_left_;
-    }
     Triple counts{};
     for (std::size_t i = 0; i < 3; ++i) {
-        double g = physics.gain[i] * physics.gravity_g[i] + physics.bias_g[i] +
-                   off[i] * physics.off_step_g + wobble + noise(rng_);
-        for (std::size_t j = 0; j < 3; ++j) {
-            g += physics.cross[i][j] * physics.gravity_g[j];
-        }
+        const double g = physics.gain[i] * physics.gravity_g[i] + physics.bias_g[i] +
+                         off_[i] * physics.off_step_g + wobble + noise(rng_);
         const long c = std::lround(g * cpg);
         counts[i] = static_cast<int>(std::clamp<long>(c, -limit, limit - 1));
     }

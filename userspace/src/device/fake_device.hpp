@@ -2,7 +2,6 @@
 // noise, OFF registers that shift its output, and faults to inject.
 #pragma once
 
-#include <array>
 #include <optional>
 #include <random>
 #include <vector>
@@ -16,8 +15,6 @@ class FakeDevice : public AccelDevice {
     struct Physics {
         Vec3 bias_g{};
         Vec3 gain{1.0, 1.0, 1.0};
-        // cross[i][j]: the share of the true acceleration on axis j that axis i reads.
-        std::array<Vec3, 3> cross{};
         Vec3 gravity_g{0.0, 0.0, 1.0};
         double noise_g = 0.001;
         double vibration_g = 0.0;         // amplitude of a sinusoid of 8 samples' period
@@ -34,9 +31,6 @@ class FakeDevice : public AccelDevice {
     // The Nth set_calibbias from now fails (1 = the next); 0 disables.
     int fail_calibbias_write_nth = 0;
     bool fail_sampling = false;
-    // Samples the part had converted (its FIFO, a driver's buffer) before a calibbias write
-    // and still delivers after it, with the registers they were taken with.
-    std::size_t stale_samples_after_write = 0;
     std::vector<Triple> calibbias_history;  // register contents after each write
 
     const DeviceInfo& info() const override { return info_; }
@@ -75,8 +69,6 @@ class FakeDevice : public AccelDevice {
     int oversampling_ = 4;
     bool low_noise_ = false;
     Triple off_{};
-    Triple stale_off_{};
-    std::size_t stale_left_ = 0;
     std::size_t samples_taken_ = 0;
     std::mt19937 rng_;
 };

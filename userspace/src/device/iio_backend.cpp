@@ -8,7 +8,6 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -19,7 +18,6 @@
 #include <fmt/format.h>
 
 #include "device/device.hpp"
-#include "device/stale_buffer.hpp"
 
 namespace accelcal {
 
@@ -49,46 +47,6 @@ auto retry_while_busy(Access access) {
     }
     return rc;
 }
-
-// Sends what is written to stderr meanwhile to a temporary file and hands it back.
-class StderrCapture {
-  public:
-    StderrCapture() : file_(std::tmpfile()), saved_(file_ ? ::dup(STDERR_FILENO) : -1) {
-        if (saved_ >= 0) {
-            std::fflush(stderr);
-            ::dup2(::fileno(file_), STDERR_FILENO);
-        }
-    }
-    StderrCapture(const StderrCapture&) = delete;
-    StderrCapture& operator=(const StderrCapture&) = delete;
-    ~StderrCapture() { (void)finish(); }
-
-    // Restores stderr; the captured text the first time, empty after.
-    std::string finish() const {
-        std::string text;
-        if (saved_ >= 0 && !done_) {
-            std::fflush(stderr);
-            ::dup2(saved_, STDERR_FILENO);
-            ::close(saved_);
-            std::rewind(file_);
-            std::array<char, 512> chunk{};
-            std::size_t got = 0;
-            while ((got = std::fread(chunk.data(), 1, chunk.size(), file_)) > 0) {
-                text.append(chunk.data(), got);
-            }
-        }
-        if (file_ != nullptr && !done_) {
-            std::fclose(file_);
-        }
-        done_ = true;
-        return text;
-    }
-
-  private:
-    std::FILE* file_;
-    int saved_;
-    mutable bool done_ = false;
-};
 
 std::string errno_text(long code) {
     std::array<char, 256> text{};
@@ -140,12 +98,11 @@ std::string local_bus_address(const std::string& device_id) {
 class IioAccelDevice : public AccelDevice {
   public:
     IioAccelDevice(ContextPtr context, iio_device* device, std::array<iio_channel*, 3> channels,
-                   DeviceInfo info, bool local)
+                   DeviceInfo info)
         : context_(std::move(context)),
           device_(device),
           channels_(channels),
-          info_(std::move(info)),
-          local_(local) {}
+          info_(std::move(info)) {}
 
     const DeviceInfo& info() const override { return info_; }
 
@@ -243,13 +200,6 @@ class IioAccelDevice : public AccelDevice {
     }
     SamplingPath sampling_path() const override { return path_; }
     std::string sampling_note() const override { return fallback_reason_; }
-    Result<std::string> reclaim_buffer() override {
-        // Over iiod the server holds the device and frees a dead client's buffer itself.
-        if (!local_) {
-            return std::string{};
-        }
-        return recover_stale_buffer(SystemRoots{}, info_.id, ::getpid());
-    }
 
   private:
     // An attribute of the accel channels (shared by type) or, failing that, of the device,
@@ -399,22 +349,9 @@ class IioAccelDevice : public AccelDevice {
             std::clamp<std::size_t>(static_cast<std::size_t>(odr / 8), 4, 128);
         const auto timeout_ms = static_cast<unsigned int>(std::max(2000.0, 4000.0 * chunk / odr));
         (void)iio_context_set_timeout(context_.get(), timeout_ms);
-        BufferPtr buffer;
-        int create_errno = 0;
-        {
-            // libiio's local backend warns on stderr at every buffer it opens without the
-            // kernel's high-speed (mmap) interface: the operator hears it once a run.
-            const StderrCapture capture;
-            buffer.reset(iio_device_create_buffer(device_, std::min(chunk, count), false));
-            create_errno = errno;
-            const std::string said = capture.finish();
-            if (!said.empty() && said != libiio_said_) {
-                std::fputs(said.c_str(), stderr);
-                libiio_said_ = said;
-            }
-        }
+        BufferPtr buffer(iio_device_create_buffer(device_, std::min(chunk, count), false));
         if (!buffer) {
-            return device_error("creating a buffer", create_errno);
+            return device_error("creating a buffer", errno);
         }
         std::size_t delivered = 0;
         while (delivered < count) {
@@ -501,8 +438,6 @@ class IioAccelDevice : public AccelDevice {
     DeviceInfo info_;
     SamplingPath path_ = SamplingPath::buffer;
     std::string fallback_reason_;
-    bool local_;
-    std::string libiio_said_;  // what libiio last printed while opening a buffer
 };
 
 std::optional<std::array<iio_channel*, 3>> accel_channels(iio_device* device) {
@@ -559,31 +494,7 @@ class IioContext : public DeviceContext {
             }
             device = iio_context_find_device(context_.get(), found.front().id.c_str());
         } else {
-            // libiio takes the first device whose id, name or label matches: two boards of
-            // one type (or one label) would make that whichever probed first.
-            std::vector<std::string> matches;
-            const unsigned int n = iio_context_get_devices_count(context_.get());
-            for (unsigned int i = 0; i < n; ++i) {
-                iio_device* candidate = iio_context_get_device(context_.get(), i);
-                if (iio_device_is_trigger(candidate)) {
-                    continue;
-                }
-                const DeviceInfo d = describe(candidate, local_);
-                if (d.id == selector || d.name == selector || d.label == selector) {
-                    matches.push_back(d.id);
-                    device = candidate;
-                }
-            }
-            if (matches.size() > 1) {
-                std::string ids;
-                for (const std::string& id : matches) {
-                    ids += (ids.empty() ? "" : ", ") + id;
-                }
-                return make_error(ErrorKind::usage,
-                                  fmt::format("-d {} matches {} devices ({}): choose one by id "
-                                              "or label",
-                                              selector, matches.size(), ids));
-            }
+            device = iio_context_find_device(context_.get(), std::string(selector).c_str());
         }
         if (device == nullptr) {
             return make_error(ErrorKind::usage,
@@ -595,7 +506,7 @@ class IioContext : public DeviceContext {
                               fmt::format("\"{}\" has no accel_x/y/z channels", selector));
         }
         return std::unique_ptr<AccelDevice>(std::make_unique<IioAccelDevice>(
-            context_, device, *channels, describe(device, local_), local_));
+            context_, device, *channels, describe(device, local_)));
     }
 
   private:

@@ -51,11 +51,6 @@ struct CalibrationRecord {
     bool pass = false;
 };
 
-// The JSON records' layout: 2 added schema_version, command, and the device object to
-// the register and error records.
-constexpr int record_schema_version = 2;
-
-nlohmann::json to_json(const DeviceInfo& device);
 nlohmann::json to_json(const CalibrationRecord& record);
 std::string render_table(const CalibrationRecord& record);
 

@@ -22,8 +22,8 @@ struct StillnessConfig {
     double noise_growth = 3.0;
     // Absolute ceiling on the per-sample noise (the limits' noise figure).
     double max_noise_g = 0.010;
-    // Nothing here looks at |g|: a still board with big offsets, gain error and cross-axis
-    // coupling reads well away from 1 g, and is as quiet as any other.
+    // |g| must be 1 g within this, or the board is accelerating.
+    double gravity_tolerance_g = 0.1;
 };
 
 struct StillnessVerdict {
@@ -50,9 +50,7 @@ class StillnessJudge {
 
 struct FaceDetectConfig {
     double max_tilt_deg = 20.0;
-    // Loose on purpose: offsets beyond the register's reach (250 mg an axis) still show a
-    // face, so the procedure can name the axis it cannot correct. Free fall shows none.
-    double gravity_tolerance_g = 0.45;
+    double gravity_tolerance_g = 0.15;
 };
 
 // The face whose axis is within max_tilt_deg of the gravity vector, if any.
