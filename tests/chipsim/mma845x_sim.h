@@ -135,6 +135,8 @@ enum sim_counter_id {
 	SIM_CNT_IRQ_IDLE_ACTIVE,
 	SIM_CNT_IRQ_TEST_HANDLED,
 	SIM_CNT_SAMPLES_SLIPPED,
+	SIM_CNT_IRQ_WAKE_ENABLES,
+	SIM_CNT_IRQ_WAKE_DISABLES,
 	SIM_CNT_NUM
 };
 
@@ -219,6 +221,11 @@ struct sim_part {
 	ktime_t deaf_until;
 	ktime_t stuck_until;
 	u32 fail_nth, fail_rate_ppm, fail_errno;
+	/* armed by fail_after_write: the next write of a register opens a window */
+	bool fail_write_armed;
+	u8 fail_write_reg;
+	u32 fail_write_ms;
+	ktime_t failing_until;
 
 	u64 counters[SIM_CNT_NUM];
 	u64 reg_writes[SIM_NUM_REGS];

@@ -314,6 +314,45 @@ static int sim_store_fail_errno(struct sim_part *part, char *buf)
 	return 0;
 }
 
+static void sim_show_fail_after_write(struct sim_part *part,
+				      struct seq_file *s)
+{
+	unsigned long flags;
+	bool armed;
+	u32 reg, ms;
+	s64 left;
+
+	raw_spin_lock_irqsave(&part->lock, flags);
+	armed = part->fail_write_armed;
+	reg = part->fail_write_reg;
+	ms = part->fail_write_ms;
+	left = ktime_ms_delta(part->failing_until, ktime_get());
+	raw_spin_unlock_irqrestore(&part->lock, flags);
+	if (armed)
+		seq_printf(s, "armed %u %u\n", reg, ms);
+	else
+		seq_printf(s, "failing %lld\n", max_t(s64, left, 0));
+}
+
+static int sim_store_fail_after_write(struct sim_part *part, char *buf)
+{
+	unsigned long flags;
+	s64 v[2];
+	int ret;
+
+	ret = sim_parse_ints(buf, v, 2, 0, 60000);
+	if (ret || v[0] >= SIM_NUM_REGS)
+		return -EINVAL;
+	raw_spin_lock_irqsave(&part->lock, flags);
+	part->fail_write_reg = v[0];
+	part->fail_write_ms = v[1];
+	part->fail_write_armed = v[1] != 0;
+	if (!v[1])
+		part->failing_until = 0;
+	raw_spin_unlock_irqrestore(&part->lock, flags);
+	return 0;
+}
+
 static void sim_show_stuck(struct sim_part *part, struct seq_file *s)
 {
 	unsigned long flags;
@@ -473,6 +512,8 @@ static const struct sim_dbg_attr sim_dbg_attrs[] = {
 	{ "fail_nth", 0644, sim_show_fail_nth, sim_store_fail_nth },
 	{ "fail_rate_ppm", 0644, sim_show_fail_rate, sim_store_fail_rate },
 	{ "fail_errno", 0644, sim_show_fail_errno, sim_store_fail_errno },
+	{ "fail_after_write", 0644, sim_show_fail_after_write,
+	  sim_store_fail_after_write },
 	{ "stuck_ms", 0644, sim_show_stuck, sim_store_stuck },
 	{ "counters", 0444, sim_show_counters, NULL },
 	{ "irq_test", 0644, sim_show_irq_test, sim_store_irq_test },

@@ -170,6 +170,23 @@ static void sim_irq_ack(struct irq_data *d)
 {
 }
 
+/*
+ * A wake-capable controller: the model keeps no wake state of its own (its
+ * lines fire in any system state), it counts the requests so a test sees
+ * what a driver armed for sleep.
+ */
+static int sim_irq_set_wake(struct irq_data *d, unsigned int on)
+{
+	struct sim_pin *pin = irq_data_get_irq_chip_data(d);
+	unsigned long flags;
+
+	raw_spin_lock_irqsave(&pin->part->lock, flags);
+	pin->part->counters[on ? SIM_CNT_IRQ_WAKE_ENABLES :
+			    SIM_CNT_IRQ_WAKE_DISABLES]++;
+	raw_spin_unlock_irqrestore(&pin->part->lock, flags);
+	return 0;
+}
+
 static int sim_irq_set_type(struct irq_data *d, unsigned int type)
 {
 	struct sim_pin *pin = irq_data_get_irq_chip_data(d);
@@ -203,6 +220,7 @@ static struct irq_chip sim_irq_chip = {
 	.irq_mask = sim_irq_mask,
 	.irq_unmask = sim_irq_unmask,
 	.irq_set_type = sim_irq_set_type,
+	.irq_set_wake = sim_irq_set_wake,
 };
 
 static int sim_irq_map(struct irq_domain *d, unsigned int virq,

@@ -39,6 +39,8 @@ const char *const sim_counter_names[SIM_CNT_NUM] = {
 	[SIM_CNT_IRQ_IDLE_ACTIVE] = "irq_idle_active",
 	[SIM_CNT_IRQ_TEST_HANDLED] = "irq_test_handled",
 	[SIM_CNT_SAMPLES_SLIPPED] = "samples_slipped",
+	[SIM_CNT_IRQ_WAKE_ENABLES] = "irq_wake_enables",
+	[SIM_CNT_IRQ_WAKE_DISABLES] = "irq_wake_disables",
 };
 
 static int param_parts[SIM_MAX_PARTS];
@@ -129,6 +131,8 @@ static int sim_fault_gate(struct sim_part *part)
 	if (ktime_before(now, part->stuck_until)) {
 		wait_us = ktime_us_delta(part->stuck_until, now);
 		err = -ETIMEDOUT;
+	} else if (ktime_before(now, part->failing_until)) {
+		err = -part->fail_errno;
 	} else if (part->fail_nth && --part->fail_nth == 0) {
 		err = -part->fail_errno;
 	} else if (part->fail_rate_ppm &&

@@ -688,6 +688,16 @@ int sim_write_reg(struct sim_part *part, u8 reg, u8 val)
 
 	if (reg < SIM_NUM_REGS)
 		part->reg_writes[reg]++;
+	/*
+	 * The window opens at the write itself, in the model, so a test can
+	 * make a fault land between two writes of one procedure however late
+	 * its shell gets to run.
+	 */
+	if (part->fail_write_armed && reg == part->fail_write_reg) {
+		part->fail_write_armed = false;
+		part->failing_until = ktime_add_ms(ktime_get(),
+						   part->fail_write_ms);
+	}
 	if (!mask)
 		return 0;
 	old = part->regs[reg];

@@ -7,7 +7,7 @@
 # fault_part PART IDX: the fault on one part; the 8451 and the 8453 share one model and
 # run side by side, each with its own fault.
 fault_part() {
-	local part=$1 idx=$2 tag="mma$1 fault" dev pair as_found base pid rc
+	local part=$1 idx=$2 tag="mma$1 fault" dev pair as_found pid rc
 	local out=/tmp/fault.$1.log
 	dev=$(iio_dev_by_name "mma$part")
 	sim_set "$idx" seed 51
@@ -17,23 +17,19 @@ fault_part() {
 	done
 	as_found=$(off_regs "$idx")
 	log "$tag: as-found OFF registers $as_found"
-	base=$(off_writes "$idx")
 	sim_set "$idx" fail_errno 5
+	# The helper's first OFF_X write opens the fault in the model: every transfer of the
+	# 3 s after it fails, longer than the helper waits for a sample, then the bus recovers.
+	sim_set "$idx" fail_after_write "47 3000"
 	# Nothing here depends on how well the offset was measured before the write:
 	# --samples 256 instead of the noise-derived count (about 900) leaves the estimate
-	# to the stillness windows; the check after the write, where the fault lands, keeps
-	# its own noise-derived length (under 256) either way.
+	# to the stillness windows; the check after the write keeps its own noise-derived
+	# length (under 256) either way.
 	"$CAL" --store "$STORE" -d "mma$part" --samples 256 flat >"$out" 2>&1 &
 	pid=$!
-	# The helper's first OFF_X write starts the fault: every transfer fails for 3 s, longer
-	# than the helper waits for a sample, then the bus recovers.
-	wait_for 60 off_x_written "$idx" "$base"
-	sim_set "$idx" fail_rate_ppm 1000000
-	log "$tag: bus failing from OFF_X write $(off_writes "$idx")"
-	sleep 3
-	sim_set "$idx" fail_rate_ppm 0
 	wait "$pid"
 	rc=$?
+	log "$tag: OFF_X written $(off_writes "$idx") times, model window: $(sim_get "$idx" fail_after_write)"
 	grep -v '^  ' "$out" | tail -n 6 | sed 's/^/#   /'
 	check_range "$tag: exits non-zero (device error or aborted procedure)" 3 4 "$rc"
 	check "$tag: it says the as-found calibbias was restored" \
