@@ -82,8 +82,8 @@ module_param(seed, ullong, 0444);
 MODULE_PARM_DESC(seed, "PRNG seed applied at load (default 1)");
 
 unsigned int sim_reset_busy_us = SIM_RESET_BUSY_US;
-module_param_named(reset_busy_us, sim_reset_busy_us, uint, 0444);
-MODULE_PARM_DESC(reset_busy_us, "how long a part NAKs after a software reset, in us (default 1000)");
+module_param_named(reset_busy_us, sim_reset_busy_us, uint, 0644);
+MODULE_PARM_DESC(reset_busy_us, "how long a part NAKs after a software reset, in us (default 1000, at most 10 s; writable)");
 
 int sim_nak_errno = ENXIO;
 module_param_named(nak_errno, sim_nak_errno, int, 0444);

@@ -672,7 +672,10 @@ static void sim_activate(struct sim_part *part)
 static void sim_software_reset(struct sim_part *part)
 {
 	sim_power_on_reset(part);
-	part->deaf_until = ktime_add_us(ktime_get(), sim_reset_busy_us);
+	/* writable at run time, so bounded here as well as at load */
+	part->deaf_until = ktime_add_us(ktime_get(),
+					min_t(u32, READ_ONCE(sim_reset_busy_us),
+					      10 * USEC_PER_SEC));
 	part->counters[SIM_CNT_RESETS]++;
 }
 
