@@ -47,7 +47,14 @@ bench_capture() {
 		echo "# result driver=$1 mode=$2 rc=1"
 		return
 	fi
-	sleep "$SECONDS_RUN"
+	# The run lasts SECONDS_RUN of the model's clock (its conversions), not of the
+	# guest's, which TCG on a shared host stretches; the guard only ends a dead run.
+	_want=$((b_samples_generated + SECONDS_RUN * 800))
+	_guard=0
+	while [ "$(cnt samples_generated)" -lt "$_want" ] && [ $_guard -lt $((SECONDS_RUN * 20)) ]; do
+		sleep 0.1
+		_guard=$((_guard + 1))
+	done
 	echo 0 >"$DEV/buffer/enable"
 	snapshot a
 	got=$(cat "$DEV/buffer/data_available")
