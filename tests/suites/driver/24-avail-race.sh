@@ -30,16 +30,35 @@ slowest=$(echo $R | awk '{ print $NF }')
 	done
 ) &
 writer=$!
-bad=0 reads=0
-while kill -0 $writer 2>/dev/null; do
-	grep -qxF "$(attr in_accel_oversampling_ratio_available)" $legal_os || bad=$((bad + 1))
-	grep -qxF "$(attr in_accel_filter_high_pass_3db_frequency_available)" $legal_hpf ||
-		bad=$((bad + 1))
-	reads=$((reads + 2))
-done
-wait
+# Two readers, because the lists are rebuilt on each read: a reader that rebuilds
+# them for a new rate while another formats them for the old one tears the other's
+# list. Shell builtins only, no process per read, so the reads come fast enough to
+# meet each other between preemptions.
+nl='
+'
+os_lists="$nl$(sort -u $legal_os)$nl"
+hpf_lists="$nl$(sort -u $legal_hpf)$nl"
+reader() { # OUT: "reads bad" when the writer ends
+	bad=0 reads=0
+	while kill -0 $writer 2>/dev/null; do
+		read -r _os <"$DEV/in_accel_oversampling_ratio_available"
+		read -r _hpf <"$DEV/in_accel_filter_high_pass_3db_frequency_available"
+		case $os_lists in *"$nl$_os$nl"*) ;; *) bad=$((bad + 1)); [ $bad -gt 3 ] || log "torn: '$_os'" ;; esac
+		case $hpf_lists in *"$nl$_hpf$nl"*) ;; *) bad=$((bad + 1)); [ $bad -gt 3 ] || log "torn: '$_hpf'" ;; esac
+		reads=$((reads + 2))
+	done
+	echo "$reads $bad" >"$1"
+}
+reader /tmp/reader1 &
+r1=$!
+reader /tmp/reader2
+wait $r1
+wait $writer
+read -r reads1 bad1 </tmp/reader1
+read -r reads2 bad2 </tmp/reader2
+reads=$((reads1 + reads2)) bad=$((bad1 + bad2))
 log "$reads lists read while the rate changed"
-check_range "lists read during the changes" 20 1000000 "$reads"
+check_range "lists read during the changes" 1000 100000000 "$reads"
 check_eq "every list read was one the part can have" 0 "$bad"
 drv_down
 dmesg_clean "dmesg clean"
