@@ -3,6 +3,8 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 36
+
 for part in 8451 8452 8453; do
 	drv_up mma$part parts=$part || exit 1
 	# read at once: a runtime suspend and resume 2 s later resets it again

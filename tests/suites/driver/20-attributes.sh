@@ -3,6 +3,8 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 550
+
 # bad NAME VALUE: the write fails and neither the attribute nor any register moves.
 bad() {
 	_before_attr=$(attr "$1")

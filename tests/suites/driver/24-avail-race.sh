@@ -3,6 +3,8 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 3
+
 drv_up mma8451 parts=8451 || exit 1
 R=$(attr in_accel_sampling_frequency_available)
 # every list each attribute may legally show, one per line

@@ -4,6 +4,8 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 35
+
 SECONDS_RUN=10
 
 # check_capture MODE FILE SHIFT COUNTS_PER_G: the model ran noise-free and flat.

@@ -5,6 +5,8 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 17
+
 # SMBus-only adapter: 800 Hz FIFO capture, watermark 32 (a 192-byte drain)
 drv_up mma8451 parts=8451 smbus_only=1 || exit 1
 sim_set 0 noise_ug_rthz 0 0

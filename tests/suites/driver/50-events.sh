@@ -5,6 +5,8 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 91
+
 T=$EV_TRACE
 EV=$DEV
 

@@ -4,6 +4,8 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 32
+
 drv_up mma8451 parts=8451 || exit 1
 E=$DEV/events
 pm=/sys/bus/i2c/devices/$(sim_info 0 client)/power

@@ -6,6 +6,8 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 78
+
 T=$EV_TRACE
 
 # wiring TYPE OD IPOL: IPOL is what CTRL_REG3 bit 1 must read

@@ -4,6 +4,8 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 47
+
 for P in 8451 8452 8453; do
 	drv_up mma$P parts=$P || exit 1
 	sim_set 0 noise_ug_rthz 0 0

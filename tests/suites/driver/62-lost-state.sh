@@ -4,6 +4,8 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 22
+
 drv_up mma8451 parts=8451 || exit 1
 sim_set 0 noise_ug_rthz 0 0
 put in_accel_sampling_frequency 100

@@ -4,6 +4,8 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 11
+
 drv_up mma8451 parts=8451 || exit 1
 sim_set 0 noise_ug_rthz 0 0
 set -- $(attr in_accel_scale_available)

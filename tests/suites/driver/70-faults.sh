@@ -4,6 +4,8 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 31
+
 # nth N WORDS...: the Nth word, with builtins only.
 nth() {
 	_k=$1

@@ -6,6 +6,8 @@
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 77
+
 for part in 8452 8451; do
 	drv_up mma$part parts=$part || continue
 	sim_set 0 noise_ug_rthz 0 0

@@ -3,6 +3,8 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 10
+
 D=/sys/bus/i2c/drivers/mma845x
 
 # capturing IRQS: irqs_int1 has moved past IRQS; 500 polls 10 ms apart (5 s or more)
@@ -44,17 +46,14 @@ check_eq "the device works after them" 4096 "$(attr in_accel_z_raw)"
 enable_scan
 echo 1 >"$DEV/buffer/enable"
 sleep 0.1
-if modprobe -r mma845x_i2c 2>/dev/null; then
-	ok "module removal during capture went through"
-	check_fail "the device is gone" iio_dev_by_name mma8451
-	modprobe mma845x_i2c
-	wait_for 5 iio_dev_by_name mma8451
-	DEV=$(iio_dev_by_name mma8451)
-	enable_scan
-else
-	ok "module removal during capture refused while the buffer holds it"
-	echo 0 >"$DEV/buffer/enable"
-fi
+# Nothing holds the module while the buffer runs from sysfs with no reader: removal
+# unbinds the device, which stops the capture on the way out.
+check "module removal during capture goes through" modprobe -r mma845x_i2c
+check_fail "the device is gone" iio_dev_by_name mma8451
+modprobe mma845x_i2c
+wait_for 5 iio_dev_by_name mma8451
+DEV=$(iio_dev_by_name mma8451)
+enable_scan
 check "buffer enable again" sh -c "echo 1 > $DEV/buffer/enable"
 sleep 0.2
 check "buffer disable during capture" sh -c "echo 0 > $DEV/buffer/enable"
