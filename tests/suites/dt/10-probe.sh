@@ -5,6 +5,8 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 31
+
 node=/proc/device-tree/mma845x-sim/i2c/accelerometer@1c
 check "the overlay's node is in the booted tree" test -e "$node/compatible"
 sim_load || exit 1

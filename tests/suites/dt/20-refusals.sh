@@ -2,6 +2,8 @@
 # describe them too are refused with a message, and nothing is left loaded.
 . /bench/tests/lib/bench.sh
 
+plan 8
+
 check_fail "parts= beside the device tree is refused" modprobe mma845x_sim parts=8452
 check "the error says why" sh -c 'dmesg | grep -q "the device tree describes the parts"'
 check_fail "nothing stays loaded" test -e /sys/module/mma845x_sim

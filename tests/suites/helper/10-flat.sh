@@ -5,6 +5,8 @@
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/helper/common.inc
 
+plan 49
+
 flat_part() { # part idx seed
 	local part=$1 idx=$2 seed=$3 tag="mma$1 flat" bias user_scale odr writes left
 	local dev

@@ -5,6 +5,8 @@
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/helper/common.inc
 
+plan 64
+
 six_part() { # part idx seed
 	local part=$1 idx=$2 seed=$3 tag="mma$1 six fixture" bias n_face n face sens
 	sim_set "$idx" seed "$seed"

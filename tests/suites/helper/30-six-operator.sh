@@ -6,6 +6,8 @@
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/helper/common.inc
 
+plan 19
+
 operator_part() { # part idx seed
 	local part=$1 idx=$2 seed=$3 tag="mma$1 six operator" bias n_face pid face tilted rc
 	local op=/tmp/op.$1.log

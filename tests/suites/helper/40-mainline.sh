@@ -6,6 +6,8 @@
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/helper/common.inc
 
+plan 40
+
 mainline_part() { # part idx seed
 	local part=$1 idx=$2 seed=$3 tag="mainline mma$1" bias n_face face
 	local ml=/tmp/ml.$1.log

@@ -4,6 +4,8 @@
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/helper/common.inc
 
+plan 18
+
 # fault_part PART IDX: the fault on one part; the 8451 and the 8453 share one model and
 # run side by side, each with its own fault.
 fault_part() {
@@ -59,6 +61,10 @@ for seed in 52 53 54; do
 	if [ "$rc" -eq 0 ]; then
 		check_truth 0 "$tag: passed, so calibrated"
 	else
+		# as many checks as a pass makes, so the plan holds either way
+		check_range "$tag: failed with a device error or an aborted procedure" 3 4 "$rc"
+		check "$tag: failed, and says the as-found calibbias was restored" \
+			grep -q "restoring the as-found calibbias: done" /tmp/rf.log
 		check_eq "$tag: failed (exit $rc), so as found" "$as_found" "$(off_regs 0)"
 	fi
 	helper_drv_down

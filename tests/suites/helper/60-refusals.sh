@@ -5,6 +5,8 @@
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/helper/common.inc
 
+plan 23
+
 helper_drv_up 8451 seed=61 || exit 1
 
 # The helper never sees it still, so it runs into its timeout; 1.5 s is 18 of its
