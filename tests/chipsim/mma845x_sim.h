@@ -137,6 +137,9 @@ enum sim_counter_id {
 	SIM_CNT_SAMPLES_SLIPPED,
 	SIM_CNT_IRQ_WAKE_ENABLES,
 	SIM_CNT_IRQ_WAKE_DISABLES,
+	SIM_CNT_IRQ_LINE_CONTENTION,
+	SIM_CNT_IRQ_WHILE_MASKED,
+	SIM_CNT_IRQ_LEFT_ASSERTED,
 	SIM_CNT_NUM
 };
 
@@ -160,21 +163,54 @@ struct sim_dbg_file {
 
 #define SIM_DBG_FILES		24
 
+/* What a pin does to its line: nothing (high impedance), drive high or low. */
+enum sim_drive {
+	SIM_DRIVE_NONE,
+	SIM_DRIVE_HIGH,
+	SIM_DRIVE_LOW,
+};
+
+struct sim_line;
+
 struct sim_pin {
 	struct sim_part *part;
 	unsigned int index;		/* 0 = INT1, 1 = INT2 */
 	bool wired;
-	unsigned int virq;
 	irq_hw_number_t hwirq;		/* the line of the model's interrupt controller */
+	struct sim_line *line;		/* the line it is wired to, NULL if not wired */
+	bool test_requested;		/* under sim_irq_test_lock */
+	/* under the bus's line_lock */
+	enum sim_drive drive;
+	bool asserted;
+	u64 counters[SIM_CNT_NUM];	/* line events, added to the part's */
+};
+
+/* The most pins a bus has, so the most lines that may be in use. */
+#define SIM_MAX_LINES		(SIM_MAX_PARTS * SIM_PINS)
+
+/*
+ * A line (hwirq) of the model's interrupt controller: a wire with a pull-up
+ * that one or more pins drive, and what the host programmed for it. Every
+ * field but the constant ones is under the bus's line_lock.
+ */
+struct sim_line {
+	struct sim_bus *bus;
+	irq_hw_number_t hwirq;
+	unsigned int virq;
+	unsigned int num_pins;
+	struct sim_pin *pins[SIM_MAX_LINES];
 	unsigned int trigger;		/* IRQ_TYPE_* the host programmed */
+	bool in_use;			/* requested (irq_request_resources) */
 	bool masked;
 	bool level_high;		/* electrical level the host sees */
 	bool edge_pending;
 	bool idle_active;
+	bool contention;
+	bool delivering;		/* inside generic_handle_irq_safe() */
+	bool flow_masked;		/* masked while delivering a level */
 	bool storm_hold;
 	unsigned int storm_fires;
 	ktime_t storm_window;
-	bool test_requested;
 };
 
 struct sim_rng {
@@ -235,6 +271,7 @@ struct sim_part {
 
 	struct sim_pin pins[SIM_PINS];
 	unsigned int test_trigger;
+	unsigned int test_hold_ms;	/* the irq_test thread sleeps this long */
 
 	/* host-side objects */
 	struct i2c_client *client;
@@ -283,6 +320,10 @@ struct sim_bus {
 	unsigned int num_rails;
 	struct irq_domain *irq_domain;
 	struct irq_work irq_work;
+	/* inside a part's lock when both are taken */
+	raw_spinlock_t line_lock;
+	unsigned int num_lines;
+	struct sim_line lines[SIM_MAX_LINES];
 	struct dentry *dbg_root;
 	unsigned int num_parts;
 	struct sim_part parts[SIM_MAX_PARTS];
@@ -329,6 +370,9 @@ void sim_irq_teardown(struct sim_bus *bus);
 void sim_update_lines(struct sim_part *part);
 void sim_clear_pin_state(struct sim_part *part);
 int sim_irq_test_set(struct sim_part *part, unsigned int trigger);
+unsigned int sim_pin_virq(const struct sim_pin *pin);
+void sim_pin_counters(struct sim_part *part, u64 *c, bool reset);
+void sim_irq_debugfs_init(struct sim_bus *bus);
 
 /* sim_debugfs.c */
 void sim_debugfs_init(struct sim_bus *bus);

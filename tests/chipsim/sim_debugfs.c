@@ -48,7 +48,8 @@ static void sim_show_info(struct sim_part *part, struct seq_file *s)
 {
 	seq_printf(s, "part=%u bus=%d addr=0x%02x int1_irq=%u int2_irq=%u client=%s\n",
 		   part->info->id, part->bus->adap.nr, part->addr,
-		   part->pins[0].virq, part->pins[1].virq, part->client_name);
+		   sim_pin_virq(&part->pins[0]), sim_pin_virq(&part->pins[1]),
+		   part->client_name);
 }
 
 static void sim_show_triple(struct seq_file *s, const s32 *v)
@@ -260,6 +261,7 @@ static int sim_store_reset_counters(struct sim_part *part, char *buf)
 	memset(part->counters, 0, sizeof(part->counters));
 	memset(part->reg_writes, 0, sizeof(part->reg_writes));
 	raw_spin_unlock_irqrestore(&part->lock, flags);
+	sim_pin_counters(part, NULL, true);
 	return 0;
 }
 
@@ -389,6 +391,7 @@ static void sim_show_counters(struct sim_part *part, struct seq_file *s)
 	memcpy(c, part->counters, sizeof(c));
 	memcpy(w, part->reg_writes, sizeof(w));
 	raw_spin_unlock_irqrestore(&part->lock, flags);
+	sim_pin_counters(part, c, false);
 	for (i = 0; i < SIM_CNT_NUM; i++)
 		seq_printf(s, "%s %llu\n", sim_counter_names[i], c[i]);
 	for (i = 0; i < SIM_NUM_REGS; i++)
@@ -425,6 +428,21 @@ static int sim_store_irq_test(struct sim_part *part, char *buf)
 		if (!strcmp(buf, sim_triggers[i].name))
 			return sim_irq_test_set(part, sim_triggers[i].type);
 	return -EINVAL;
+}
+
+static void sim_show_irq_test_hold(struct sim_part *part, struct seq_file *s)
+{
+	seq_printf(s, "%u\n", READ_ONCE(part->test_hold_ms));
+}
+
+static int sim_store_irq_test_hold(struct sim_part *part, char *buf)
+{
+	unsigned int ms;
+
+	if (kstrtouint(buf, 10, &ms) || ms > 10000)
+		return -EINVAL;
+	WRITE_ONCE(part->test_hold_ms, ms);
+	return 0;
 }
 
 static DEFINE_MUTEX(sim_supply_test_lock);
@@ -517,6 +535,8 @@ static const struct sim_dbg_attr sim_dbg_attrs[] = {
 	{ "stuck_ms", 0644, sim_show_stuck, sim_store_stuck },
 	{ "counters", 0444, sim_show_counters, NULL },
 	{ "irq_test", 0644, sim_show_irq_test, sim_store_irq_test },
+	{ "irq_test_hold_ms", 0644, sim_show_irq_test_hold,
+	  sim_store_irq_test_hold },
 	{ "supply_test", 0644, sim_show_supply_test, sim_store_supply_test },
 };
 
@@ -573,6 +593,7 @@ void sim_debugfs_init(struct sim_bus *bus)
 	char name[12];
 
 	bus->dbg_root = debugfs_create_dir("mma845x_sim", NULL);
+	sim_irq_debugfs_init(bus);
 	for (p = 0; p < bus->num_parts; p++) {
 		struct sim_part *part = &bus->parts[p];
 

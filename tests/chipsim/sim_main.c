@@ -41,6 +41,9 @@ const char *const sim_counter_names[SIM_CNT_NUM] = {
 	[SIM_CNT_SAMPLES_SLIPPED] = "samples_slipped",
 	[SIM_CNT_IRQ_WAKE_ENABLES] = "irq_wake_enables",
 	[SIM_CNT_IRQ_WAKE_DISABLES] = "irq_wake_disables",
+	[SIM_CNT_IRQ_LINE_CONTENTION] = "irq_line_contention",
+	[SIM_CNT_IRQ_WHILE_MASKED] = "irq_while_masked",
+	[SIM_CNT_IRQ_LEFT_ASSERTED] = "irq_left_asserted",
 };
 
 static int param_parts[SIM_MAX_PARTS];
@@ -353,7 +356,7 @@ static int sim_add_client(struct sim_bus *bus, struct sim_part *part)
 			continue;
 		part->irq_names[names++] = i ? "INT2" : "INT1";
 		if (!info.irq)
-			info.irq = part->pins[i].virq;
+			info.irq = sim_pin_virq(&part->pins[i]);
 	}
 	if (names)
 		part->props[n++] = PROPERTY_ENTRY_STRING_ARRAY_LEN("interrupt-names",

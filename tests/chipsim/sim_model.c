@@ -244,8 +244,6 @@ void sim_part_init_state(struct sim_part *part, u64 seed)
 		part->pins[i].part = part;
 		part->pins[i].index = i;
 		part->pins[i].wired = part->int_pins & BIT(i);
-		part->pins[i].masked = true;
-		part->pins[i].trigger = IRQ_TYPE_LEVEL_LOW;
 	}
 	sim_set_seed(part, seed);
 	sim_power_on_reset(part);

@@ -4,7 +4,7 @@
 # irq_test stands in for a driver: a oneshot threaded handler that only counts.
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/chipsim/common.inc
-plan 39
+plan 40
 
 A=0x1c
 c() { sim_counter 0 "$1"; }
@@ -51,6 +51,7 @@ wr $A 0x2a 0x29
 check "an uncleared level line trips the storm guard" wait_for 5 at_least irq_storms 1
 check "the oneshot thread ran on every re-fire" test "$(c irq_test_handled)" -ge 1000
 check "one interrupt per fire, counted" test "$(c irqs_int1)" -ge "$(c irq_test_handled)"
+check "every re-fire came from an unmask that found the line still low" at_least irq_left_asserted 1000
 wr $A 0x2a 0
 burst $A 0x01 6 >/dev/null
 sim_set 0 irq_test none
