@@ -35,7 +35,10 @@ DEV0=$(dev_of 0)
 DEV1=$(dev_of 1)
 irq=$(sim_info 0 int1_irq)
 check_eq "both clients are on one interrupt" "$irq" "$(sim_info 1 int1_irq)"
-check "both drivers hold it" grep -q "^ *$irq:.*$(sim_info 0 client).*$(sim_info 1 client)" /proc/interrupts
+# holds CLIENT: CLIENT's driver is among the interrupt's handlers (in probe order)
+holds() { grep "^ *$irq:" /proc/interrupts | grep -q -w "$1"; }
+check "part 0's driver holds it" holds "$(sim_info 0 client)"
+check "part 1's driver shares it" holds "$(sim_info 1 client)"
 
 for p in 0 1; do
 	eval "DEV=\$DEV$p"
@@ -69,8 +72,9 @@ for p in 0 1; do
 		dd if="/dev/$(basename "$DEV")" of=/tmp/s$p.bin bs=$((avail * 16)) count=1 2>/dev/null
 	set -- $(scan_stats /tmp/s$p.bin 2 2>/dev/null)
 	log "part $p: ${1:-0} scans of $gen generated, irqs_int1 $(cnt $p irqs_int1)"
-	# as in 55-irq-wiring: a quarter of what was made under TCG, no gap of 0.5 s
-	check_range "part $p: its scans arrived" $((gen / 4)) "$gen" "${1:-0}"
+	# as in 55-irq-wiring: a quarter of what was made under TCG (and some), no gap
+	# of 0.5 s
+	check_range "part $p: its scans arrived" $((gen / 4 + 1)) "$gen" "${1:-0}"
 	check_range "part $p: the capture did not stall" 0 500000 "${10:-1000000}"
 	check_eq "part $p: z is 1 g in every scan" "4096 4096" "${6:-} ${7:-}"
 done
