@@ -80,11 +80,12 @@ check_eq "and an edge is never left asserted" "0 0" \
 	"$(c 0 irq_left_asserted) $(c 1 irq_left_asserted)"
 check_eq "the line was never active at idle" "0 0" "$(c 0 irq_idle_active) $(c 1 irq_idle_active)"
 
-# level-low with part 0's handler holding the line masked for 3 s
+# level-low with part 0's handler holding the line masked for 5 s (room for the
+# i2c-tools calls below under a loaded host)
 sim_set 1 irq_test none
 sim_set 0 irq_test none
-sim_set 0 irq_test_hold_ms 3000
-check_eq "irq_test_hold_ms reads back" 3000 "$(sim_get 0 irq_test_hold_ms)"
+sim_set 0 irq_test_hold_ms 5000
+check_eq "irq_test_hold_ms reads back" 5000 "$(sim_get 0 irq_test_hold_ms)"
 sim_set 0 irq_test level-low
 sim_set 1 irq_test level-low
 sim_set 0 reset_counters 1
@@ -97,7 +98,7 @@ release $A
 check "part 0 cleared while masked: the line went high" wait_for 3 level_is 1
 check "part 1 asserting while the line is masked is counted" assert 1 $B
 check_eq "once, on both parts" "1 1" "$(c 0 irq_while_masked) $(c 1 irq_while_masked)"
-check "on unmask the line is still low: left asserted" wait_for 5 at_least 0 irq_left_asserted 1
+check "on unmask the line is still low: left asserted" wait_for 8 at_least 0 irq_left_asserted 1
 release $B
 check "released" wait_for 3 level_is 1
 sim_set 0 irq_test none
@@ -105,12 +106,12 @@ sim_set 1 irq_test none
 sim_set 0 irq_test_hold_ms 0
 sim_set 0 reset_counters 1
 sim_set 0 irq_test level-low
-sim_set 0 irq_test_hold_ms 1500
+sim_set 0 irq_test_hold_ms 3000
 assert 0 $A
 check "a cleared source" wait_for 3 at_least 0 irqs_int1 1
 release $A
 check "the line is high before the thread returns" wait_for 3 level_is 1
-check "the thread returned" wait_for 5 at_least 0 irq_test_handled 1
+check "the thread returned" wait_for 6 at_least 0 irq_test_handled 1
 check "and the line is unmasked" wait_for 3 grep -q '^0 .* masked=0 ' "$BENCH_SIM_DEBUGFS/lines"
 check_eq "not left asserted" 0 "$(c 0 irq_left_asserted)"
 check_eq "nothing raised while masked" 0 "$(c 0 irq_while_masked)"
