@@ -6,7 +6,7 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
-plan 78
+plan 105
 
 T=$EV_TRACE
 
@@ -73,5 +73,9 @@ wiring edge-falling 0 0
 wiring edge-rising 0 1
 wiring level-low 1 0
 wiring edge-falling 1 0
+# open drain active high: the part pulls the line low at rest and lets the pull-up
+# raise it when asserted
+wiring level-high 1 1
+wiring edge-rising 1 1
 dmesg_clean "dmesg clean"
 bench_end

@@ -7,6 +7,8 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
+plan 27
+
 T=$EV_TRACE
 cnt() { sim_counter "$1" "$2"; } # PART COUNTER
 # dev_of PART: the IIO device of the client the model made for PART
