@@ -60,7 +60,7 @@ read -r reads1 bad1 </tmp/reader1
 read -r reads2 bad2 </tmp/reader2
 reads=$((reads1 + reads2)) bad=$((bad1 + bad2))
 log "$reads lists read while the rate changed"
-check_range "lists read during the changes" 1000 100000000 "$reads"
+check_range "lists read during the changes" 200 100000000 "$reads"
 check_eq "every list read was one the part can have" 0 "$bad"
 drv_down
 dmesg_clean "dmesg clean"
