@@ -371,6 +371,32 @@ TEST_CASE("six-position fixture mode keeps faces between calls", "[procedures][s
     CHECK(bench.persisted == 1);
 }
 
+TEST_CASE("six-position fixture mode passes a typical part with gain and cross-axis errors",
+          "[procedures][six]") {
+    // 1 to 1.5 % gain and 0.2 to 0.5 % cross-axis, inside the part's typical figures: the
+    // verify face's horizontal axes read the cross-axis terms, which only the six cancel.
+    Bench bench(14, 22);
+    bench.device.physics.bias_g = {0.017, -0.012, 0.03};
+    bench.device.physics.gain = {1.015, 0.988, 1.012};
+    bench.device.physics.cross = {Vec3{0.0, 0.003, -0.002}, Vec3{0.004, 0.0, 0.0025},
+                                  Vec3{-0.0035, 0.005, 0.0}};
+    std::optional<SixPositionState> state;
+    const std::array<Face, 6> order{Face{Axis::x, +1}, Face{Axis::z, -1}, Face{Axis::y, +1},
+                                    Face{Axis::x, -1}, Face{Axis::y, -1}, Face{Axis::z, +1}};
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        bench.device.physics.gravity_g = order[k].gravity();
+        auto step = run_six_fixture(bench.env(), bench.options, order[k], state, bench.persist);
+        REQUIRE(step.ok());
+        CHECK(step->complete == (k == 5));
+        if (step->complete) {
+            CHECK(step->record.pass);
+        }
+        state = step->state;
+    }
+    CHECK(bench.persisted == 1);
+    CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+}
+
 TEST_CASE("fixture mode refuses the wrong face and keeps the state", "[procedures][six]") {
     Bench bench(12, 21);
     bench.device.physics.gravity_g = {0.0, 0.0, 1.0};

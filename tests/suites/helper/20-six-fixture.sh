@@ -13,7 +13,10 @@ six_part() { # part idx seed
 	bias=$(seeded_bias "$seed")
 	sim_set "$idx" bias_ug $bias
 	sim_set "$idx" gain_ppm 15000 -12000 8000
-	log "$tag: factory bias_ug $bias, gain_ppm 15000 -12000 8000"
+	# cross-axis coupling of 0.2 to 0.5 %, inside the part's typical +/-1 %: on one face
+	# it reads as offset, across the six it cancels
+	sim_set "$idx" cross_ppm 3000 -2000 4000 2500 -3500 5000
+	log "$tag: factory bias_ug $bias, gain_ppm 15000 -12000 8000, cross_ppm 3000 -2000 4000 2500 -3500 5000"
 	rm -f /tmp/six.$part.jsonl
 	# Per face two fifths of flat's default count: the offsets average four faces
 	# (six_samples, common.inc).

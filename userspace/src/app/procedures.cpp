@@ -490,11 +490,10 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
         }
         face = *pose->face;
     }
-    // The vertical axis reads its own sensitivity, not 1 g: take that out of the residual.
-    Vec3 expected = face.gravity();
-    for (std::size_t i = 0; i < 3; ++i) {
-        expected[i] *= solution->sensitivity[i];
-    }
+    // What the verify face reads apart from the offset comes from that face's own average,
+    // not from 1 g times the sensitivity: its horizontal axes also carry cross-axis coupling
+    // and the fixture's tilt, which cancel across the six faces but not on one.
+    const Vec3 expected = *progress.part_readings[face_index(face)] - part_offset;
     const std::size_t samples = record.samples_per_face;
     const double noise_g = std::max({record.noise_g[0], record.noise_g[1], record.noise_g[2]});
     OffsetEstimate estimate(part_offset, {0, 0, 0}, samples);

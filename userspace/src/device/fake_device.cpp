@@ -99,8 +99,11 @@ Triple FakeDevice::next_sample() {
     const int limit = 1 << (bits_ - 1);
     Triple counts{};
     for (std::size_t i = 0; i < 3; ++i) {
-        const double g = physics.gain[i] * physics.gravity_g[i] + physics.bias_g[i] +
-                         off_[i] * physics.off_step_g + wobble + noise(rng_);
+        double g = physics.gain[i] * physics.gravity_g[i] + physics.bias_g[i] +
+                   off_[i] * physics.off_step_g + wobble + noise(rng_);
+        for (std::size_t j = 0; j < 3; ++j) {
+            g += j == i ? 0.0 : physics.cross[i][j] * physics.gravity_g[j];
+        }
         const long c = std::lround(g * cpg);
         counts[i] = static_cast<int>(std::clamp<long>(c, -limit, limit - 1));
     }

@@ -2,6 +2,7 @@
 // noise, OFF registers that shift its output, and faults to inject.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <random>
 #include <vector>
@@ -15,6 +16,8 @@ class FakeDevice : public AccelDevice {
     struct Physics {
         Vec3 bias_g{};
         Vec3 gain{1.0, 1.0, 1.0};
+        // cross[i][j]: the share of gravity along axis j that axis i reads (i != j)
+        std::array<Vec3, 3> cross{};
         Vec3 gravity_g{0.0, 0.0, 1.0};
         double noise_g = 0.001;
         double vibration_g = 0.0;         // amplitude of a sinusoid of 8 samples' period

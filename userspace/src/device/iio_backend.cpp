@@ -14,6 +14,7 @@
 #include <regex>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -176,11 +177,34 @@ class IioAccelDevice : public AccelDevice {
             return device_error(fmt::format("writing calibbias {} = {}", axis_letter(axis), lsb),
                                 rc);
         }
+        stale_samples_ = stale_samples_after_write;
         return success();
     }
     Result<Triple> raw() override { return read_channels("raw"); }
 
     Result<void> sample(std::size_t count, const SampleSink& sink) override {
+        std::size_t stale = std::exchange(stale_samples_, 0);
+        auto fresh = [&](const Triple& s) -> Result<void> {
+            if (stale > 0) {
+                --stale;
+                return success();
+            }
+            return sink(s);
+        };
+        return sample_fresh(count + stale, fresh);
+    }
+    SamplingPath sampling_path() const override { return path_; }
+    std::string sampling_note() const override { return fallback_reason_; }
+
+  private:
+    // A driver that writes OFF_x in standby (mainline's) leaves the part's last conversion,
+    // made with the old offset, in its data registers, and the first trigger of the next
+    // capture reads it: at a 70 mg correction one such sample in a 64-sample stillness
+    // window reads as 9 mg of noise. The first conversions after a calibbias write are
+    // dropped, 2.5 ms at 800 Hz.
+    static constexpr std::size_t stale_samples_after_write = 2;
+
+    Result<void> sample_fresh(std::size_t count, const SampleSink& sink) {
         if (path_ == SamplingPath::buffer) {
             std::size_t delivered = 0;
             auto counted = [&](const Triple& s) -> Result<void> {
@@ -198,10 +222,7 @@ class IioAccelDevice : public AccelDevice {
         }
         return sample_raw(count, sink);
     }
-    SamplingPath sampling_path() const override { return path_; }
-    std::string sampling_note() const override { return fallback_reason_; }
 
-  private:
     // An attribute of the accel channels (shared by type) or, failing that, of the device,
     // where drivers put e.g. in_accel_scale_available.
     struct AttrRef {
@@ -438,6 +459,7 @@ class IioAccelDevice : public AccelDevice {
     DeviceInfo info_;
     SamplingPath path_ = SamplingPath::buffer;
     std::string fallback_reason_;
+    std::size_t stale_samples_ = 0;
 };
 
 std::optional<std::array<iio_channel*, 3>> accel_channels(iio_device* device) {
