@@ -331,6 +331,28 @@ void rotate_through_faces(FakeDevice& device, std::size_t dwell) {
     };
 }
 
+// One fixture-mode call per face, the board turned between them; the record of the sixth,
+// or none if a call failed or completed early. No register is written before the sixth.
+std::optional<CalibrationRecord> run_fixture_faces(Bench& bench) {
+    static constexpr std::array<Face, 6> order{Face{Axis::x, +1}, Face{Axis::z, -1},
+                                               Face{Axis::y, +1}, Face{Axis::x, -1},
+                                               Face{Axis::y, -1}, Face{Axis::z, +1}};
+    std::optional<SixPositionState> state;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        bench.device.physics.gravity_g = order[k].gravity();
+        auto step = run_six_fixture(bench.env(), bench.options, order[k], state, bench.persist);
+        REQUIRE(step.ok());
+        CHECK(step->complete == (k == 5));
+        if (!step->complete) {
+            CHECK(bench.device.calibbias_history.empty());
+        } else if (k == 5) {
+            return step->record;
+        }
+        state = step->state;
+    }
+    return std::nullopt;
+}
+
 }  // namespace
 
 TEST_CASE("six-position operator mode follows the board face by face", "[procedures][six]") {
@@ -354,19 +376,8 @@ TEST_CASE("six-position operator mode follows the board face by face", "[procedu
 TEST_CASE("six-position fixture mode keeps faces between calls", "[procedures][six]") {
     Bench bench(12, 20);
     bench.device.physics.bias_g = {-0.03, 0.02, 0.05};
-    std::optional<SixPositionState> state;
-    const std::array<Face, 6> order{Face{Axis::x, +1}, Face{Axis::z, -1}, Face{Axis::y, +1},
-                                    Face{Axis::x, -1}, Face{Axis::y, -1}, Face{Axis::z, +1}};
-    for (std::size_t k = 0; k < order.size(); ++k) {
-        bench.device.physics.gravity_g = order[k].gravity();
-        auto step = run_six_fixture(bench.env(), bench.options, order[k], state, bench.persist);
-        REQUIRE(step.ok());
-        CHECK(step->complete == (k == 5));
-        if (k < 5) {
-            CHECK(bench.device.calibbias_history.empty());
-        }
-        state = step->state;
-    }
+    const std::optional<CalibrationRecord> record = run_fixture_faces(bench);
+    REQUIRE(record.has_value());
     CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
     CHECK(bench.persisted == 1);
 }
@@ -380,19 +391,9 @@ TEST_CASE("six-position fixture mode passes a typical part with gain and cross-a
     bench.device.physics.gain = {1.015, 0.988, 1.012};
     bench.device.physics.cross = {Vec3{0.0, 0.003, -0.002}, Vec3{0.004, 0.0, 0.0025},
                                   Vec3{-0.0035, 0.005, 0.0}};
-    std::optional<SixPositionState> state;
-    const std::array<Face, 6> order{Face{Axis::x, +1}, Face{Axis::z, -1}, Face{Axis::y, +1},
-                                    Face{Axis::x, -1}, Face{Axis::y, -1}, Face{Axis::z, +1}};
-    for (std::size_t k = 0; k < order.size(); ++k) {
-        bench.device.physics.gravity_g = order[k].gravity();
-        auto step = run_six_fixture(bench.env(), bench.options, order[k], state, bench.persist);
-        REQUIRE(step.ok());
-        CHECK(step->complete == (k == 5));
-        if (step->complete) {
-            CHECK(step->record.pass);
-        }
-        state = step->state;
-    }
+    const std::optional<CalibrationRecord> record = run_fixture_faces(bench);
+    REQUIRE(record.has_value());
+    CHECK(record->pass);
     CHECK(bench.persisted == 1);
     CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
 }
