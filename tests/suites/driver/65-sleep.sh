@@ -4,7 +4,7 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
-plan 11
+plan 10
 
 drv_up mma8451 parts=8451 || exit 1
 sim_set 0 noise_ug_rthz 0 0
@@ -19,16 +19,7 @@ check_eq "z is 1 g minus 40/512 g at 4 g" $((2048 - 40 * 2048 / 512)) "$z"
 enable_scan
 check "buffer running before sleep" put buffer/enable 1
 cycles=$(sim_counter 0 power_cycles)
-check "pm_test devices" sh -c 'echo devices > /sys/power/pm_test'
-# The PM core holds the devices suspended for pm_test_delay (5 s by default) before it
-# resumes them; nothing here depends on how long, so 1 s.
-delay=/sys/module/suspend/parameters/pm_test_delay
-[ -w "$delay" ] && { delay_was=$(cat "$delay"); echo 1 >"$delay"; }
-mode=mem
-grep -qw mem /sys/power/state || mode=freeze
-check "system sleep ($mode, device test) returns" sh -c "echo $mode > /sys/power/state"
-echo none >/sys/power/pm_test
-[ -n "${delay_was:-}" ] && echo "$delay_was" >"$delay"
+check "system sleep ($SLEEP_MODE, device test) returns" sleep_test
 before=$(attr buffer/data_available)
 check_range "the supplies were cut during sleep" $((cycles + 1)) 1000 "$(sim_counter 0 power_cycles)"
 sleep 0.5

@@ -9,22 +9,6 @@
 
 T=$EV_TRACE
 plan 20
-delay=/sys/module/suspend/parameters/pm_test_delay
-mode=mem
-grep -qw mem /sys/power/state || mode=freeze
-
-# sleep_once: one system sleep in device test mode, 1 s long.
-sleep_once() {
-	local was=""
-	echo devices >/sys/power/pm_test || return 1
-	[ -w "$delay" ] && { was=$(cat "$delay"); echo 1 >"$delay"; }
-	echo "$mode" >/sys/power/state
-	local rc=$?
-	echo none >/sys/power/pm_test
-	[ -n "$was" ] && echo "$was" >"$delay"
-	return $rc
-}
-
 # fires_in_sleep IRQ: hard interrupts of line IRQ between the end of the devices'
 # suspend and the start of their resume, from the power and irq tracepoints in one
 # trace.
@@ -69,7 +53,7 @@ if drv_up mma8451 parts=8451 wakeup_source=1; then
 	cycles=$(sim_counter 0 power_cycles)
 	made=$(sim_counter 0 samples_generated)
 	: >"$T/trace"
-	check "wakeup-source: system sleep ($mode, device test) returns" sleep_once
+	check "wakeup-source: system sleep ($SLEEP_MODE, device test) returns" sleep_test
 	check_eq "wakeup-source: the line was armed for wake once" 1 "$(counter irq_wake_enables)"
 	check_eq "wakeup-source: and disarmed on resume" 1 "$(counter irq_wake_disables)"
 	check_eq "wakeup-source: the supplies stayed on" "$cycles" "$(sim_counter 0 power_cycles)"
@@ -91,7 +75,7 @@ if drv_up mma8451 parts=8451 wakeup_source=1; then
 	wakes=$(counter irq_wake_enables)
 	cycles=$(sim_counter 0 power_cycles)
 	: >"$T/trace"
-	check "wakeup disabled: system sleep returns" sleep_once
+	check "wakeup disabled: system sleep returns" sleep_test
 	check_eq "wakeup disabled: the line stayed quiet during the sleep" 0 "$(fires_in_sleep "$irq")"
 	check_eq "wakeup disabled: the line was not armed for wake" "$wakes" "$(counter irq_wake_enables)"
 	check_range "wakeup disabled: the supplies were cut" $((cycles + 1)) 1000 \
@@ -113,7 +97,7 @@ if drv_up mma8451 parts=8451; then
 		"$(case $wakeup in absent | disabled) echo 1 ;; *) echo 0 ;; esac)"
 	arm_event
 	cycles=$(sim_counter 0 power_cycles)
-	check "no wakeup-source: system sleep returns" sleep_once
+	check "no wakeup-source: system sleep returns" sleep_test
 	check_eq "no wakeup-source: the line was not armed for wake" 0 "$(counter irq_wake_enables)"
 	check_range "no wakeup-source: the supplies were cut" $((cycles + 1)) 1000 \
 		"$(sim_counter 0 power_cycles)"

@@ -188,3 +188,20 @@ ev_probe_off() {
 	echo 0 >"$EV_TRACE/events/kprobes/mma845x_ev/enable"
 	echo '-:mma845x_ev' >>"$EV_TRACE/kprobe_events"
 }
+
+# sleep_test: one system sleep through the PM core's device test mode (pm_test=devices:
+# every device is suspended and resumed, the platform does not sleep), in SLEEP_MODE.
+# The devices stay suspended for pm_test_delay (5 s by default); nothing here depends
+# on how long, so 1 s. The status is that of the pm_test write or of the sleep.
+SLEEP_MODE=mem
+grep -qw mem /sys/power/state 2>/dev/null || SLEEP_MODE=freeze
+sleep_test() {
+	_delay=/sys/module/suspend/parameters/pm_test_delay _delay_was=
+	echo devices >/sys/power/pm_test || return 1
+	[ -w "$_delay" ] && { read -r _delay_was <"$_delay"; echo 1 >"$_delay"; }
+	echo "$SLEEP_MODE" >/sys/power/state
+	_rc=$?
+	echo none >/sys/power/pm_test
+	[ -n "$_delay_was" ] && echo "$_delay_was" >"$_delay"
+	return $_rc
+}
