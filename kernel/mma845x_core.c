@@ -102,6 +102,8 @@
 #define MMA845X_INT_TRANS		BIT(5)
 #define MMA845X_INT_FF_MT		BIT(2)
 #define MMA845X_INT_DRDY		BIT(0)
+/* Every source CTRL_REG5 routes: bit 1 is reserved, and FIFO only on the 8451Q. */
+#define MMA845X_INT_ROUTES		(GENMASK(7, 2) | MMA845X_INT_DRDY)
 
 #define MMA845X_FS_8G			2
 #define MMA845X_FIFO_DEPTH		32
@@ -1379,11 +1381,25 @@ static int mma845x_write_event_value(struct iio_dev *indio_dev, const struct iio
 				     enum iio_event_info info, int val, int val2)
 {
 	struct mma845x_data *data = iio_priv(indio_dev);
-	int ret;
+	bool transient = type == IIO_EV_TYPE_MAG && dir == IIO_EV_DIR_RISING;
+	unsigned int cfg;
+	int ret = 0;
 
 	mutex_lock(&data->lock);
-	ret = mma845x_write_event_value_locked(data, type == IIO_EV_TYPE_MAG &&
-					       dir == IIO_EV_DIR_RISING, info, val, val2);
+	/*
+	 * Event settings may change during capture, but the transient cut-off
+	 * is SEL, which the data filter uses too: while that filter is on, a
+	 * new cut-off would change the samples, as the refused data filter
+	 * write would.
+	 */
+	if (transient && info == IIO_EV_INFO_HIGH_PASS_FILTER_3DB && (val || val2) &&
+	    iio_buffer_enabled(indio_dev)) {
+		ret = regmap_read(data->regmap, MMA845X_XYZ_DATA_CFG, &cfg);
+		if (!ret && (cfg & MMA845X_XYZ_DATA_CFG_HPF_OUT))
+			ret = -EBUSY;
+	}
+	if (!ret)
+		ret = mma845x_write_event_value_locked(data, transient, info, val, val2);
 	mutex_unlock(&data->lock);
 	return ret;
 }
@@ -1726,6 +1742,17 @@ static int mma845x_drdy_set_state(struct iio_trigger *trig, bool state)
 	return ret;
 }
 
+/*
+ * The core refuses a trigger change while a triggered buffer runs, but not
+ * while the FIFO one does: the new trigger would only take over at the next
+ * enable, and meanwhile current_trigger would name a trigger nothing uses.
+ * Called with or without the core's lock, so it only looks at the mode.
+ */
+static int mma845x_validate_trigger(struct iio_dev *indio_dev, struct iio_trigger *trig)
+{
+	return iio_buffer_enabled(indio_dev) ? -EBUSY : 0;
+}
+
 static const struct iio_trigger_ops mma845x_trigger_ops = {
 	.set_trigger_state = mma845x_drdy_set_state,
 	.validate_device = iio_trigger_validate_own_device,
@@ -1861,9 +1888,14 @@ static int mma845x_setup_irq(struct iio_dev *indio_dev, int irq, unsigned int pi
 {
 	struct mma845x_data *data = iio_priv(indio_dev);
 	unsigned long irqflags = IRQF_ONESHOT;
+	unsigned int routes = MMA845X_INT_ROUTES;
 	struct device *dev = data->dev;
 	unsigned int ctrl3 = 0;
 	int ret;
+
+	/* The cache must hold what the part keeps: no reserved bits. */
+	if (!data->chip->has_fifo)
+		routes &= ~MMA845X_INT_FIFO;
 
 	/* IPOL follows the active level or edge firmware gives the line. */
 	switch (irq_get_trigger_type(irq)) {
@@ -1897,7 +1929,7 @@ static int mma845x_setup_irq(struct iio_dev *indio_dev, int irq, unsigned int pi
 	/* Every source goes to the one wired pin. */
 	ret = regmap_write(data->regmap, MMA845X_CTRL_REG3, ctrl3);
 	if (!ret)
-		ret = regmap_write(data->regmap, MMA845X_CTRL_REG5, pin == 1 ? 0xff : 0x00);
+		ret = regmap_write(data->regmap, MMA845X_CTRL_REG5, pin == 1 ? routes : 0);
 	if (ret)
 		return ret;
 
@@ -1961,6 +1993,7 @@ static const struct iio_info mma845x_info = {
 	.write_event_config = mma845x_write_event_config,
 	.read_event_value = mma845x_read_event_value,
 	.write_event_value = mma845x_write_event_value,
+	.validate_trigger = mma845x_validate_trigger,
 	.hwfifo_set_watermark = mma845x_hwfifo_set_watermark,
 	.hwfifo_flush_to_buffer = mma845x_hwfifo_flush,
 	.debugfs_reg_access = mma845x_reg_access,
