@@ -217,6 +217,17 @@ struct sim_rng {
 	u64 s[4];
 };
 
+/*
+ * Bus trouble that the next write of one register opens, in the model, so a test can
+ * land it between two writes of one procedure however late its shell gets to run.
+ */
+struct sim_write_window {
+	bool armed;
+	u8 reg;
+	u32 ms;
+	ktime_t until;
+};
+
 struct sim_part {
 	struct sim_bus *bus;
 	unsigned int index;
@@ -257,11 +268,10 @@ struct sim_part {
 	ktime_t deaf_until;
 	ktime_t stuck_until;
 	u32 fail_nth, fail_rate_ppm, fail_errno;
-	/* armed by fail_after_write: the next write of a register opens a window */
-	bool fail_write_armed;
-	u8 fail_write_reg;
-	u32 fail_write_ms;
-	ktime_t failing_until;
+	/* fail_after_write: transfers fail in the window */
+	struct sim_write_window fail_window;
+	/* stall_after_write: transfers wait until the window ends, then go through */
+	struct sim_write_window stall_window;
 
 	u64 counters[SIM_CNT_NUM];
 	u64 reg_writes[SIM_NUM_REGS];

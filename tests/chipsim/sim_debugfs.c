@@ -316,8 +316,10 @@ static int sim_store_fail_errno(struct sim_part *part, char *buf)
 	return 0;
 }
 
-static void sim_show_fail_after_write(struct sim_part *part,
-				      struct seq_file *s)
+/* "armed REG MS" until the write comes, then "LABEL MS-LEFT" */
+static void sim_show_write_window(struct sim_part *part,
+				  struct sim_write_window *w, const char *label,
+				  struct seq_file *s)
 {
 	unsigned long flags;
 	bool armed;
@@ -325,18 +327,20 @@ static void sim_show_fail_after_write(struct sim_part *part,
 	s64 left;
 
 	raw_spin_lock_irqsave(&part->lock, flags);
-	armed = part->fail_write_armed;
-	reg = part->fail_write_reg;
-	ms = part->fail_write_ms;
-	left = ktime_ms_delta(part->failing_until, ktime_get());
+	armed = w->armed;
+	reg = w->reg;
+	ms = w->ms;
+	left = ktime_ms_delta(w->until, ktime_get());
 	raw_spin_unlock_irqrestore(&part->lock, flags);
 	if (armed)
 		seq_printf(s, "armed %u %u\n", reg, ms);
 	else
-		seq_printf(s, "failing %lld\n", max_t(s64, left, 0));
+		seq_printf(s, "%s %lld\n", label, max_t(s64, left, 0));
 }
 
-static int sim_store_fail_after_write(struct sim_part *part, char *buf)
+/* "REG MS" arms the window; MS 0 disarms it and closes an open one */
+static int sim_store_write_window(struct sim_part *part,
+				  struct sim_write_window *w, char *buf)
 {
 	unsigned long flags;
 	s64 v[2];
@@ -346,13 +350,35 @@ static int sim_store_fail_after_write(struct sim_part *part, char *buf)
 	if (ret || v[0] >= SIM_NUM_REGS)
 		return -EINVAL;
 	raw_spin_lock_irqsave(&part->lock, flags);
-	part->fail_write_reg = v[0];
-	part->fail_write_ms = v[1];
-	part->fail_write_armed = v[1] != 0;
+	w->reg = v[0];
+	w->ms = v[1];
+	w->armed = v[1] != 0;
 	if (!v[1])
-		part->failing_until = 0;
+		w->until = 0;
 	raw_spin_unlock_irqrestore(&part->lock, flags);
 	return 0;
+}
+
+static void sim_show_fail_after_write(struct sim_part *part,
+				      struct seq_file *s)
+{
+	sim_show_write_window(part, &part->fail_window, "failing", s);
+}
+
+static int sim_store_fail_after_write(struct sim_part *part, char *buf)
+{
+	return sim_store_write_window(part, &part->fail_window, buf);
+}
+
+static void sim_show_stall_after_write(struct sim_part *part,
+				       struct seq_file *s)
+{
+	sim_show_write_window(part, &part->stall_window, "stalling", s);
+}
+
+static int sim_store_stall_after_write(struct sim_part *part, char *buf)
+{
+	return sim_store_write_window(part, &part->stall_window, buf);
 }
 
 static void sim_show_stuck(struct sim_part *part, struct seq_file *s)
@@ -532,6 +558,8 @@ static const struct sim_dbg_attr sim_dbg_attrs[] = {
 	{ "fail_errno", 0644, sim_show_fail_errno, sim_store_fail_errno },
 	{ "fail_after_write", 0644, sim_show_fail_after_write,
 	  sim_store_fail_after_write },
+	{ "stall_after_write", 0644, sim_show_stall_after_write,
+	  sim_store_stall_after_write },
 	{ "stuck_ms", 0644, sim_show_stuck, sim_store_stuck },
 	{ "counters", 0444, sim_show_counters, NULL },
 	{ "irq_test", 0644, sim_show_irq_test, sim_store_irq_test },

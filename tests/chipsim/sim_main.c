@@ -134,7 +134,10 @@ static int sim_fault_gate(struct sim_part *part)
 	if (ktime_before(now, part->stuck_until)) {
 		wait_us = ktime_us_delta(part->stuck_until, now);
 		err = -ETIMEDOUT;
-	} else if (ktime_before(now, part->failing_until)) {
+	} else if (ktime_before(now, part->stall_window.until)) {
+		/* a slow bus, not a failing one: the transfer goes through late */
+		wait_us = ktime_us_delta(part->stall_window.until, now);
+	} else if (ktime_before(now, part->fail_window.until)) {
 		err = -part->fail_errno;
 	} else if (part->fail_nth && --part->fail_nth == 0) {
 		err = -part->fail_errno;

@@ -667,6 +667,14 @@ static void sim_activate(struct sim_part *part)
 		      HRTIMER_MODE_REL);
 }
 
+static void sim_open_write_window(struct sim_write_window *w, unsigned int reg)
+{
+	if (w->armed && reg == w->reg) {
+		w->armed = false;
+		w->until = ktime_add_ms(ktime_get(), w->ms);
+	}
+}
+
 static void sim_software_reset(struct sim_part *part)
 {
 	sim_power_on_reset(part);
@@ -689,16 +697,8 @@ int sim_write_reg(struct sim_part *part, u8 reg, u8 val)
 
 	if (reg < SIM_NUM_REGS)
 		part->reg_writes[reg]++;
-	/*
-	 * The window opens at the write itself, in the model, so a test can
-	 * make a fault land between two writes of one procedure however late
-	 * its shell gets to run.
-	 */
-	if (part->fail_write_armed && reg == part->fail_write_reg) {
-		part->fail_write_armed = false;
-		part->failing_until = ktime_add_ms(ktime_get(),
-						   part->fail_write_ms);
-	}
+	sim_open_write_window(&part->fail_window, reg);
+	sim_open_write_window(&part->stall_window, reg);
 	if (!mask)
 		return 0;
 	old = part->regs[reg];
