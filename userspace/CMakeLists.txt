@@ -45,15 +45,17 @@ target_link_libraries(accelcal_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json
 add_library(accelcal_app STATIC
   src/device/fake_device.cpp
   src/device/identity.cpp
+  src/device/abandoned_buffer.cpp
   src/app/procedures.cpp
   src/app/safety.cpp
+  src/app/recovery.cpp
   src/app/store.cpp
   src/app/lock.cpp
   src/app/sampling.cpp)
 target_include_directories(accelcal_app PUBLIC src)
 target_link_libraries(accelcal_app PUBLIC accelcal_core)
 
-add_library(accelcal_iio STATIC src/device/iio_backend.cpp)
+add_library(accelcal_iio STATIC src/device/iio_backend.cpp src/device/stderr_capture.cpp)
 target_include_directories(accelcal_iio PUBLIC src)
 target_link_libraries(accelcal_iio PUBLIC accelcal_app PRIVATE PkgConfig::LIBIIO)
 
@@ -73,7 +75,8 @@ if(ACCELCAL_UNIT_TESTS)
     tests/test_limits_record.cpp
     tests/test_store.cpp
     tests/test_store_files.cpp
-    tests/test_procedures.cpp)
+    tests/test_procedures.cpp
+    tests/test_recovery.cpp)
   target_link_libraries(unit-tests PRIVATE accelcal_app Catch2::Catch2WithMain)
   set_target_properties(unit-tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   catch_discover_tests(unit-tests)

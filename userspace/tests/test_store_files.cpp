@@ -7,25 +7,11 @@
 
 #include "app/lock.hpp"
 #include "app/store.hpp"
+#include "temp_dir.hpp"
 
 using namespace accelcal;
 
 namespace {
-
-// A fresh directory per test, removed afterwards.
-class TempDir {
-  public:
-    TempDir() {
-        std::string pattern = (std::filesystem::temp_directory_path() / "accelcal-XXXXXX").string();
-        REQUIRE(::mkdtemp(pattern.data()) != nullptr);
-        path_ = pattern;
-    }
-    ~TempDir() { std::filesystem::remove_all(path_); }
-    const std::filesystem::path& path() const { return path_; }
-
-  private:
-    std::filesystem::path path_;
-};
 
 StoredCalibration calibration(const std::string& key, int x) {
     StoredCalibration c;

@@ -13,6 +13,7 @@ namespace {
 
 constexpr const char* calibration_format = "iio-accel-cal/calibration";
 constexpr const char* six_state_format = "iio-accel-cal/six-state";
+constexpr const char* unfinished_run_format = "iio-accel-cal/unfinished-run";
 
 std::string fnv1a_hex(const std::string& text) {
     std::uint64_t hash = 0xcbf29ce484222325ULL;
@@ -208,6 +209,62 @@ Result<SixPositionState> decode_six_state(std::string_view text, std::string_vie
         s.samples[i] = entry["samples"].get<std::size_t>();
     }
     return s;
+}
+
+std::string encode_unfinished_run(const UnfinishedRun& run) {
+    const DeviceSettings& d = run.settings;
+    nlohmann::json settings{{"scale", d.scale}, {"sampling_frequency", d.odr}};
+    if (d.oversampling) {
+        settings["oversampling_ratio"] = *d.oversampling;
+    }
+    if (d.low_noise) {
+        settings["low_noise"] = *d.low_noise;
+    }
+    nlohmann::json payload{
+        {"store_key", run.store_key},
+        {"command", run.command},
+        {"started_at", run.started_at},
+        {"settings", settings},
+        {"calibbias_lsb", {run.calibbias_lsb[0], run.calibbias_lsb[1], run.calibbias_lsb[2]}}};
+    return wrap(unfinished_run_format, payload);
+}
+
+Result<UnfinishedRun> decode_unfinished_run(std::string_view text, std::string_view expected_key) {
+    auto payload = unwrap(text, unfinished_run_format, expected_key);
+    if (!payload) {
+        return payload.error();
+    }
+    UnfinishedRun run;
+    run.store_key = (*payload)["store_key"].get<std::string>();
+    run.command = string_or_empty(*payload, "command");
+    run.started_at = string_or_empty(*payload, "started_at");
+    const nlohmann::json settings = payload->value("settings", nlohmann::json{});
+    if (!settings.is_object() || !settings.contains("scale") || !settings["scale"].is_number() ||
+        !settings.contains("sampling_frequency") || !settings["sampling_frequency"].is_number() ||
+        settings["scale"].get<double>() <= 0.0 ||
+        settings["sampling_frequency"].get<double>() <= 0.0) {
+        return make_error(ErrorKind::store, "no valid scale and sampling_frequency");
+    }
+    run.settings.scale = settings["scale"].get<double>();
+    run.settings.odr = settings["sampling_frequency"].get<double>();
+    if (settings.contains("oversampling_ratio")) {
+        if (!settings["oversampling_ratio"].is_number_integer()) {
+            return make_error(ErrorKind::store, "oversampling_ratio must be an integer");
+        }
+        run.settings.oversampling = settings["oversampling_ratio"].get<int>();
+    }
+    if (settings.contains("low_noise")) {
+        if (!settings["low_noise"].is_boolean()) {
+            return make_error(ErrorKind::store, "low_noise must be true or false");
+        }
+        run.settings.low_noise = settings["low_noise"].get<bool>();
+    }
+    auto registers = registers_from(payload->value("calibbias_lsb", nlohmann::json{}));
+    if (!registers) {
+        return registers.error();
+    }
+    run.calibbias_lsb = *registers;
+    return run;
 }
 
 std::string store_file_stem(std::string_view store_key) {

@@ -16,6 +16,7 @@
 #include "accelcal/conversions.hpp"
 #include "app/lock.hpp"
 #include "app/procedures.hpp"
+#include "app/recovery.hpp"
 #include "app/store.hpp"
 #include "device/device.hpp"
 
@@ -217,6 +218,13 @@ class Command {
         if (!lock) {
             return report_error(lock.error());
         }
+        auto recovered = recover_unfinished_run(store_, *device_);
+        if (!recovered) {
+            return report_error(recovered.error());
+        }
+        for (const std::string& note : *recovered) {
+            std::cerr << "iio-accel-cal: " << note << std::endl;
+        }
         if (name == "reset") {
             return write_registers({0, 0, 0}, "reset");
         }
@@ -228,25 +236,49 @@ class Command {
         if (!saved) {
             return report_error(saved.error());
         }
+        if (name == "six" && options.six_clear) {
+            return clear_six_state();
+        }
+        auto journal = RunJournal::begin(store_, *device_, name, procedure_options->timestamp);
+        if (!journal) {
+            return report_error(journal.error());
+        }
+        const int code = run_procedure(name, options, *procedure_options);
+        if (const auto kept = journal->close(); kept) {
+            std::cerr << "iio-accel-cal: " << *kept << std::endl;
+        }
+        return code;
+    }
+
+  private:
+    int run_procedure(const std::string& name, const CommandOptions& options,
+                      const ProcedureOptions& procedure_options) {
         TerminalFeedback feedback;
         const ProcedureEnv env{*device_, feedback, cancel_};
         const Persist persist = [this](const CalibrationRecord& record) { return save(record); };
         if (name == "flat") {
-            return finish(run_flat(env, *procedure_options, persist));
+            return finish(run_flat(env, procedure_options, persist));
         }
         if (name == "zero") {
-            return finish(run_zero(env, *procedure_options, persist));
+            return finish(run_zero(env, procedure_options, persist));
         }
         if (name == "verify") {
-            return finish(run_verify(env, *procedure_options));
+            return finish(run_verify(env, procedure_options));
         }
         if (name == "six") {
-            return six(env, *procedure_options, options, persist);
+            return six(env, procedure_options, options, persist);
         }
         return report_error(make_error(ErrorKind::usage, "no command given; see --help"));
     }
 
-  private:
+    int clear_six_state() {
+        if (auto r = store_.clear_six_state(info_.store_key); !r) {
+            return report_error(r.error());
+        }
+        std::cerr << "six-position state discarded for " << info_.store_key << std::endl;
+        return exit_pass;
+    }
+
     Result<Limits> load_limits() const {
         if (global_.limits_file.empty()) {
             return Limits{};
@@ -305,13 +337,6 @@ class Command {
 
     int six(const ProcedureEnv& env, const ProcedureOptions& p, const CommandOptions& options,
             const Persist& persist) {
-        if (options.six_clear) {
-            if (auto r = store_.clear_six_state(info_.store_key); !r) {
-                return report_error(r.error());
-            }
-            std::cerr << "six-position state discarded for " << info_.store_key << std::endl;
-            return exit_pass;
-        }
         if (options.six_face.empty()) {
             return finish(run_six_operator(env, p, persist));
         }

@@ -15,12 +15,14 @@ extern "C" void on_interrupt(int) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    // Ctrl-C and a kill only raise a flag: the procedure then restores the device and exits.
+    // Ctrl-C, a kill and a closed terminal (SIGHUP) only raise a flag: the procedure then
+    // restores the device and exits.
     struct sigaction action {};
     action.sa_handler = on_interrupt;
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, nullptr);
     sigaction(SIGTERM, &action, nullptr);
+    sigaction(SIGHUP, &action, nullptr);
     try {
         return accelcal::run_cli(argc, argv, cancel_token);
     } catch (const std::exception& e) {

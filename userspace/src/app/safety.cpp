@@ -7,41 +7,83 @@
 
 namespace accelcal {
 
-Result<SettingsGuard> SettingsGuard::capture(AccelDevice& device) {
+Result<DeviceSettings> read_settings(AccelDevice& device) {
+    DeviceSettings settings;
     auto scale = device.scale();
     if (!scale) {
         return scale.error();
     }
+    settings.scale = *scale;
     auto odr = device.sampling_frequency();
     if (!odr) {
         return odr.error();
     }
-    std::optional<int> oversampling;
+    settings.odr = *odr;
     if (device.has_oversampling()) {
         auto ratio = device.oversampling_ratio();
         if (!ratio) {
             return ratio.error();
         }
-        oversampling = *ratio;
+        settings.oversampling = *ratio;
     }
-    std::optional<bool> low_noise;
     if (device.has_low_noise()) {
         auto enabled = device.low_noise();
         if (!enabled) {
             return enabled.error();
         }
-        low_noise = *enabled;
+        settings.low_noise = *enabled;
     }
-    return SettingsGuard(device, *scale, *odr, oversampling, low_noise);
+    return settings;
+}
+
+Result<void> apply_settings(AccelDevice& device, const DeviceSettings& settings) {
+    // Each setting is retried until it sticks or the patience runs out, like the
+    // calibbias: a fault that ended the procedure may still be on the bus.
+    const auto deadline = std::chrono::steady_clock::now() + CalibbiasGuard::rollback_patience;
+    std::array<bool, 4> done{false, false, !settings.oversampling.has_value(),
+                             !settings.low_noise.has_value()};
+    std::optional<Error> last;
+    while (true) {
+        auto attempt = [&](bool& flag, Result<void> r) {
+            flag = r.ok();
+            if (!r) {
+                last = r.error();
+            }
+        };
+        // LNOISE first: the procedure left the part at 2 g, where either LNOISE state is
+        // valid, and the user's 8 g needs it off before the scale changes.
+        if (!done[3]) {
+            attempt(done[3], device.set_low_noise(*settings.low_noise));
+        }
+        if (!done[0]) {
+            attempt(done[0], device.set_scale(settings.scale));
+        }
+        if (!done[1]) {
+            attempt(done[1], device.set_sampling_frequency(settings.odr));
+        }
+        if (!done[2]) {
+            attempt(done[2], device.set_oversampling_ratio(*settings.oversampling));
+        }
+        if (done[0] && done[1] && done[2] && done[3]) {
+            return success();
+        }
+        if (std::chrono::steady_clock::now() >= deadline) {
+            return make_error(last->kind, "restoring the device's settings: " + last->message);
+        }
+        std::this_thread::sleep_for(CalibbiasGuard::rollback_retry_interval);
+    }
+}
+
+Result<SettingsGuard> SettingsGuard::capture(AccelDevice& device) {
+    auto settings = read_settings(device);
+    if (!settings) {
+        return settings.error();
+    }
+    return SettingsGuard(device, *settings);
 }
 
 SettingsGuard::SettingsGuard(SettingsGuard&& other) noexcept
-    : device_(other.device_),
-      scale_(other.scale_),
-      odr_(other.odr_),
-      oversampling_(other.oversampling_),
-      low_noise_(other.low_noise_),
-      restored_(other.restored_) {
+    : device_(other.device_), as_found_(other.as_found_), restored_(other.restored_) {
     other.restored_ = true;
 }
 
@@ -54,40 +96,7 @@ Result<void> SettingsGuard::restore() {
         return success();
     }
     restored_ = true;
-    // Each setting is retried until it sticks or the patience runs out, like the
-    // calibbias: a fault that ended the procedure may still be on the bus.
-    const auto deadline = std::chrono::steady_clock::now() + CalibbiasGuard::rollback_patience;
-    std::array<bool, 4> done{false, false, !oversampling_.has_value(), !low_noise_.has_value()};
-    std::optional<Error> last;
-    while (true) {
-        auto attempt = [&](bool& flag, Result<void> r) {
-            flag = r.ok();
-            if (!r) {
-                last = r.error();
-            }
-        };
-        // LNOISE first: the procedure left the part at 2 g, where either LNOISE state is
-        // valid, and the user's 8 g needs it off before the scale changes.
-        if (!done[3]) {
-            attempt(done[3], device_->set_low_noise(*low_noise_));
-        }
-        if (!done[0]) {
-            attempt(done[0], device_->set_scale(scale_));
-        }
-        if (!done[1]) {
-            attempt(done[1], device_->set_sampling_frequency(odr_));
-        }
-        if (!done[2]) {
-            attempt(done[2], device_->set_oversampling_ratio(*oversampling_));
-        }
-        if (done[0] && done[1] && done[2] && done[3]) {
-            return success();
-        }
-        if (std::chrono::steady_clock::now() >= deadline) {
-            return make_error(last->kind, "restoring the device's settings: " + last->message);
-        }
-        std::this_thread::sleep_for(CalibbiasGuard::rollback_retry_interval);
-    }
+    return apply_settings(*device_, as_found_);
 }
 
 Result<CalibbiasGuard> CalibbiasGuard::capture(AccelDevice& device) {

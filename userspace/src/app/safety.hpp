@@ -5,9 +5,15 @@
 #include <optional>
 #include <string>
 
+#include "accelcal/store_format.hpp"
 #include "device/device.hpp"
 
 namespace accelcal {
+
+// The device's ODR, range, oversampling and LNOISE as they are now.
+Result<DeviceSettings> read_settings(AccelDevice& device);
+// Writes `settings` back, each one retried until it sticks or the rollback patience ends.
+Result<void> apply_settings(AccelDevice& device, const DeviceSettings& settings);
 
 // The device's ODR, range and oversampling mode, restored when the guard ends.
 class SettingsGuard {
@@ -21,19 +27,11 @@ class SettingsGuard {
     Result<void> restore();
 
   private:
-    SettingsGuard(AccelDevice& device, double scale, double odr, std::optional<int> oversampling,
-                  std::optional<bool> low_noise)
-        : device_(&device),
-          scale_(scale),
-          odr_(odr),
-          oversampling_(oversampling),
-          low_noise_(low_noise) {}
+    SettingsGuard(AccelDevice& device, DeviceSettings as_found)
+        : device_(&device), as_found_(as_found) {}
 
     AccelDevice* device_;
-    double scale_;
-    double odr_;
-    std::optional<int> oversampling_;
-    std::optional<bool> low_noise_;
+    DeviceSettings as_found_;
     bool restored_ = false;
 };
 

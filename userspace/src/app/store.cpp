@@ -163,12 +163,52 @@ Result<void> CalibrationStore::save_six_state(const SixPositionState& state) con
 }
 
 Result<void> CalibrationStore::clear_six_state(const std::string& key) const {
+    return remove_if_present(six_state_path(key));
+}
+
+Result<void> CalibrationStore::remove_if_present(const std::filesystem::path& path) const {
     std::error_code ec;
-    std::filesystem::remove(six_state_path(key), ec);
+    std::filesystem::remove(path, ec);
     if (ec) {
-        return store_error(six_state_path(key), "cannot remove: " + ec.message());
+        return store_error(path, "cannot remove: " + ec.message());
+    }
+    // As with a save, the removal lasts through a power loss only once the directory is synced.
+    FileDescriptor dir(::open(directory_.c_str(), O_RDONLY | O_DIRECTORY));
+    if (dir.get() >= 0) {
+        (void)::fsync(dir.get());
     }
     return success();
+}
+
+std::filesystem::path CalibrationStore::unfinished_run_path(const std::string& key) const {
+    return directory_ / (store_file_stem(key) + ".unfinished-run.json");
+}
+
+Result<std::optional<UnfinishedRun>> CalibrationStore::load_unfinished_run(
+    const std::string& key) const {
+    const auto path = unfinished_run_path(key);
+    auto text = read_if_present(path);
+    if (!text) {
+        return text.error();
+    }
+    if (!*text) {
+        return std::optional<UnfinishedRun>{};
+    }
+    auto decoded = decode_unfinished_run(**text, key);
+    if (!decoded) {
+        return store_error(path, "refused: " + decoded.error().message +
+                                     "; check the device's settings and calibbias, then "
+                                     "remove the file");
+    }
+    return std::optional<UnfinishedRun>(std::move(decoded).value());
+}
+
+Result<void> CalibrationStore::save_unfinished_run(const UnfinishedRun& run) const {
+    return replace_atomically(unfinished_run_path(run.store_key), encode_unfinished_run(run));
+}
+
+Result<void> CalibrationStore::clear_unfinished_run(const std::string& key) const {
+    return remove_if_present(unfinished_run_path(key));
 }
 
 }  // namespace accelcal

@@ -15,6 +15,7 @@ class CalibrationStore {
     const std::filesystem::path& directory() const { return directory_; }
     std::filesystem::path calibration_path(const std::string& key) const;
     std::filesystem::path six_state_path(const std::string& key) const;
+    std::filesystem::path unfinished_run_path(const std::string& key) const;
 
     // Nothing saved yet is not an error; a file that does not validate is.
     Result<std::optional<StoredCalibration>> load(const std::string& key) const;
@@ -24,9 +25,14 @@ class CalibrationStore {
     Result<void> save_six_state(const SixPositionState& state) const;
     Result<void> clear_six_state(const std::string& key) const;
 
+    Result<std::optional<UnfinishedRun>> load_unfinished_run(const std::string& key) const;
+    Result<void> save_unfinished_run(const UnfinishedRun& run) const;
+    Result<void> clear_unfinished_run(const std::string& key) const;
+
   private:
     Result<void> ensure_directory() const;
     Result<std::optional<std::string>> read_if_present(const std::filesystem::path& path) const;
+    Result<void> remove_if_present(const std::filesystem::path& path) const;
     Result<void> replace_atomically(const std::filesystem::path& path,
                                     const std::string& text) const;
 

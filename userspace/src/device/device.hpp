@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,6 +58,11 @@ class AccelDevice {
     virtual SamplingPath sampling_path() const = 0;
     // Why sampling fell back to raw reads, if it did.
     virtual std::string sampling_note() const { return {}; }
+
+    // A program killed while capturing leaves the device's buffer enabled, and the driver
+    // then refuses every settings change. Disables a buffer whose holder no longer exists
+    // and says so; a buffer that a live program holds is an error naming that program.
+    virtual Result<std::optional<std::string>> release_abandoned_buffer() = 0;
 };
 
 class DeviceContext {

@@ -21,7 +21,26 @@ FakeDevice::FakeDevice(int bits, unsigned seed) : bits_(bits), rng_(seed) {
     range_index_ = 1;  // the user's 4 g, so the procedures must switch and restore
 }
 
+// As the driver answers settings changes while its buffer is enabled.
+Error FakeDevice::busy() {
+    return make_error(ErrorKind::device, "Device or resource busy (16)");
+}
+
+Result<std::optional<std::string>> FakeDevice::release_abandoned_buffer() {
+    if (!buffer_left_enabled) {
+        return std::optional<std::string>{};
+    }
+    if (!buffer_holder.empty()) {
+        return make_error(ErrorKind::usage, "the buffer is in use by " + buffer_holder);
+    }
+    buffer_left_enabled = false;
+    return std::optional<std::string>("the buffer was left enabled: disabled it");
+}
+
 Result<void> FakeDevice::set_scale(double scale) {
+    if (buffer_left_enabled) {
+        return busy();
+    }
     for (std::size_t i = 0; i < scales_.size(); ++i) {
         if (std::fabs(scales_[i] - scale) < 1e-9) {
             if (low_noise_ && i == 2) {
@@ -39,6 +58,9 @@ Result<std::vector<double>> FakeDevice::sampling_frequency_available() {
 }
 
 Result<void> FakeDevice::set_sampling_frequency(double hz) {
+    if (buffer_left_enabled) {
+        return busy();
+    }
     odr_ = hz;
     return success();
 }
@@ -48,11 +70,17 @@ Result<std::vector<int>> FakeDevice::oversampling_ratio_available() {
 }
 
 Result<void> FakeDevice::set_oversampling_ratio(int ratio) {
+    if (buffer_left_enabled) {
+        return busy();
+    }
     oversampling_ = ratio;
     return success();
 }
 
 Result<void> FakeDevice::set_low_noise(bool enabled) {
+    if (buffer_left_enabled) {
+        return busy();
+    }
     // The part limits LNOISE to 4 g and below.
     if (enabled && range_index_ == 2) {
         return make_error(ErrorKind::device, "low noise is not available at 8 g");

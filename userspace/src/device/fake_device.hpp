@@ -34,6 +34,9 @@ class FakeDevice : public AccelDevice {
     // The Nth set_calibbias from now fails (1 = the next); 0 disables.
     int fail_calibbias_write_nth = 0;
     bool fail_sampling = false;
+    // A buffer a killed program left enabled, and the live program holding it, if any.
+    bool buffer_left_enabled = false;
+    std::string buffer_holder;
     std::vector<Triple> calibbias_history;  // register contents after each write
 
     const DeviceInfo& info() const override { return info_; }
@@ -55,6 +58,7 @@ class FakeDevice : public AccelDevice {
     Result<Triple> raw() override;
     Result<void> sample(std::size_t count, const SampleSink& sink) override;
     SamplingPath sampling_path() const override { return SamplingPath::buffer; }
+    Result<std::optional<std::string>> release_abandoned_buffer() override;
 
     int counts_per_g() const;
     // The 0 g offset left with the registers applied, as the chip model reports it.
@@ -63,6 +67,7 @@ class FakeDevice : public AccelDevice {
 
   private:
     Triple next_sample();
+    static Error busy();
 
     DeviceInfo info_;
     int bits_;

@@ -12,13 +12,17 @@
 #include <filesystem>
 #include <memory>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <thread>
 #include <utility>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include "device/abandoned_buffer.hpp"
 #include "device/device.hpp"
+#include "device/stderr_capture.hpp"
 
 namespace accelcal {
 
@@ -99,11 +103,12 @@ std::string local_bus_address(const std::string& device_id) {
 class IioAccelDevice : public AccelDevice {
   public:
     IioAccelDevice(ContextPtr context, iio_device* device, std::array<iio_channel*, 3> channels,
-                   DeviceInfo info)
+                   DeviceInfo info, bool local)
         : context_(std::move(context)),
           device_(device),
           channels_(channels),
-          info_(std::move(info)) {}
+          info_(std::move(info)),
+          local_(local) {}
 
     const DeviceInfo& info() const override { return info_; }
 
@@ -195,6 +200,15 @@ class IioAccelDevice : public AccelDevice {
     }
     SamplingPath sampling_path() const override { return path_; }
     std::string sampling_note() const override { return fallback_reason_; }
+
+    Result<std::optional<std::string>> release_abandoned_buffer() override {
+        if (!local_) {
+            // iiod closes the buffer of a client whose connection drops, so a killed remote
+            // run leaves none behind; another live client's buffer shows as EBUSY later.
+            return std::optional<std::string>{};
+        }
+        return release_abandoned_local_buffer(info_.id);
+    }
 
   private:
     // A driver that writes OFF_x in standby (mainline's) leaves the part's last conversion,
@@ -370,9 +384,14 @@ class IioAccelDevice : public AccelDevice {
             std::clamp<std::size_t>(static_cast<std::size_t>(odr / 8), 4, 128);
         const auto timeout_ms = static_cast<unsigned int>(std::max(2000.0, 4000.0 * chunk / odr));
         (void)iio_context_set_timeout(context_.get(), timeout_ms);
+        // libiio 0.x warns "High-speed mode not enabled" at every buffer it opens on a
+        // driver without the mmap interface, which is nearly all of them: once is enough.
+        StderrCapture libiio_messages;
         BufferPtr buffer(iio_device_create_buffer(device_, std::min(chunk, count), false));
+        const int create_errno = errno;
+        pass_on_new_lines(libiio_messages.finish(), libiio_lines_seen_);
         if (!buffer) {
-            return device_error("creating a buffer", errno);
+            return device_error("creating a buffer", create_errno);
         }
         std::size_t delivered = 0;
         while (delivered < count) {
@@ -457,9 +476,11 @@ class IioAccelDevice : public AccelDevice {
     iio_device* device_;
     std::array<iio_channel*, 3> channels_;
     DeviceInfo info_;
+    bool local_;
     SamplingPath path_ = SamplingPath::buffer;
     std::string fallback_reason_;
     std::size_t stale_samples_ = 0;
+    std::set<std::string> libiio_lines_seen_;
 };
 
 std::optional<std::array<iio_channel*, 3>> accel_channels(iio_device* device) {
@@ -516,6 +537,21 @@ class IioContext : public DeviceContext {
             }
             device = iio_context_find_device(context_.get(), found.front().id.c_str());
         } else {
+            // libiio takes the first device whose id, name or label matches; two parts of
+            // one model share a name, and calibrating the wrong one is worse than asking.
+            std::vector<std::string> matching;
+            for (const DeviceInfo& d : accelerometers()) {
+                if (d.id == selector || d.name == selector || d.label == selector) {
+                    matching.push_back(d.id);
+                }
+            }
+            if (matching.size() > 1) {
+                return make_error(
+                    ErrorKind::usage,
+                    fmt::format("-d {} matches {} devices ({}): choose one by id "
+                                "or label",
+                                selector, matching.size(), fmt::join(matching, ", ")));
+            }
             device = iio_context_find_device(context_.get(), std::string(selector).c_str());
         }
         if (device == nullptr) {
@@ -528,7 +564,7 @@ class IioContext : public DeviceContext {
                               fmt::format("\"{}\" has no accel_x/y/z channels", selector));
         }
         return std::unique_ptr<AccelDevice>(std::make_unique<IioAccelDevice>(
-            context_, device, *channels, describe(device, local_)));
+            context_, device, *channels, describe(device, local_), local_));
     }
 
   private:

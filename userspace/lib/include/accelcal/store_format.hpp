@@ -43,6 +43,29 @@ struct SixPositionState {
 std::string encode_six_state(const SixPositionState& state);
 Result<SixPositionState> decode_six_state(std::string_view text, std::string_view expected_key);
 
+// The settings a procedure changes and puts back.
+struct DeviceSettings {
+    double scale = 0.0;
+    double odr = 0.0;
+    std::optional<int> oversampling;
+    std::optional<bool> low_noise;
+    bool operator==(const DeviceSettings&) const = default;
+};
+
+// The device as a run found it, on disk until the run has put it back or saved a new
+// calibration: a run killed before its guards act (SIGKILL, a crash, the station losing
+// power) is undone by the next run from this.
+struct UnfinishedRun {
+    std::string store_key;
+    std::string command;
+    std::string started_at;
+    DeviceSettings settings;
+    Triple calibbias_lsb{};
+};
+
+std::string encode_unfinished_run(const UnfinishedRun& run);
+Result<UnfinishedRun> decode_unfinished_run(std::string_view text, std::string_view expected_key);
+
 // A file name for a store key: the key with anything but [A-Za-z0-9._-] replaced.
 std::string store_file_stem(std::string_view store_key);
 

@@ -1,0 +1,159 @@
+# A run killed with SIGKILL (an operator closing the station, a crash) at several points
+# of flat and six: the next run puts the device back as the killed one found it (buffer,
+# settings, registers) and then succeeds. SIGHUP ends a run as SIGINT does. Each kill
+# lands inside a stall the model opens at a chosen register write (stall_after_write),
+# so where it lands does not depend on how fast the shell runs. One part, the 8451
+# (the commonest, capturing through its FIFO): a stall holds the whole bus, so a second
+# part on the model would not run side by side.
+. /bench/tests/lib/bench.sh
+. /bench/tests/lib/accel.sh
+. /bench/tests/suites/helper/common.inc
+
+plan 45
+
+CTRL_REG4=45 # written when a capture starts: the buffer is being enabled
+OFF_X=47
+OFF_Z=49
+
+# stalling IDX: the model's stall window is open.
+stalling() {
+	case $(sim_get "$1" stall_after_write) in
+	"stalling 0") return 1 ;;
+	stalling*) return 0 ;;
+	esac
+	return 1
+}
+
+# killed_run REG ARGS...: runs the helper on part IDX, kills it once REG's write has
+# opened a stall, and sets KILL_RC to its exit status (137 when the kill landed mid-run).
+killed_run() {
+	local reg=$1 log=/tmp/killed.$PART.log pid
+	shift
+	sim_set "$IDX" stall_after_write "$reg 1500"
+	"$CAL" --store "$STORE" -d "mma$PART" "$@" >"$log" 2>&1 &
+	pid=$!
+	wait_for 30 stalling "$IDX"
+	kill -9 "$pid"
+	wait "$pid"
+	KILL_RC=$?
+	sim_set "$IDX" stall_after_write "$reg 0"
+	log "mma$PART killed at the write of register $reg: exit $KILL_RC, OFF_X written $(off_writes "$IDX") times"
+	grep -v '^  ' "$log" | tail -n 3 | sed 's/^/#   /'
+}
+
+no_journal() {
+	! ls "$STORE"/*mma$PART*unfinished-run* >/dev/null 2>&1
+}
+
+# The user's board: 4 g, 50 Hz and offsets of its own, all of which a run must keep.
+user_settings() {
+	tr ' ' '\n' <"$DEV/in_accel_scale_available" | sort -g | sed -n 2p >"$DEV/in_accel_scale"
+	echo 50 >"$DEV/in_accel_sampling_frequency"
+	echo 5 >"$DEV/in_accel_x_calibbias"
+	echo -7 >"$DEV/in_accel_y_calibbias"
+	echo 3 >"$DEV/in_accel_z_calibbias"
+	USER_SCALE=$(cat "$DEV/in_accel_scale")
+	USER_ODR=$(cat "$DEV/in_accel_sampling_frequency")
+}
+
+check_user_settings() {
+	check_eq "$1: the user's scale is back" "$USER_SCALE" "$(cat "$DEV/in_accel_scale")"
+	check_eq "$1: the user's ODR is back" "$USER_ODR" "$(cat "$DEV/in_accel_sampling_frequency")"
+}
+
+# flat_kill TAG REG: flat killed inside the stall after REG's write, then flat again.
+flat_kill() {
+	local tag="mma$PART flat killed $1" reg=$2 writes next=/tmp/next.$PART.log
+	user_settings
+	writes=$(off_writes "$IDX")
+	killed_run "$reg" flat
+	check_eq "$tag: the kill landed mid-run" 137 "$KILL_RC"
+	if [ "$reg" = $CTRL_REG4 ]; then
+		check_eq "$tag: it left the buffer enabled" 1 "$(cat "$DEV/buffer/enable")"
+	else
+		check_range "$tag: it had written OFF_X" $((writes + 1)) 1000 "$(off_writes "$IDX")"
+	fi
+	run_cal "$next" -d "mma$PART" flat
+	check_eq "$tag: the next flat exits 0" 0 $?
+	check "$tag: the next run says the killed one did not finish" \
+		grep -q "the flat run started at .* did not finish" "$next"
+	if [ "$reg" = $CTRL_REG4 ]; then
+		check "$tag: ... and that it disabled the abandoned buffer" \
+			grep -q "was left enabled by a program that no longer runs" "$next"
+	else
+		check "$tag: ... and that it put the as-found calibbias 5 -7 3 back" \
+			grep -q "as-found calibbias 5 -7 3 is back" "$next"
+	fi
+	check_truth "$IDX" "$tag: then calibrated"
+	check_user_settings "$tag"
+	check "$tag: no unfinished-run journal is left" no_journal
+}
+
+# six_kill: six in fixture mode, killed while measuring its second face.
+six_kill() {
+	local tag="mma$PART six killed on its second face" n_face log=/tmp/six.$PART.log
+	user_settings
+	n_face=$(six_samples "$IDX" "$PART" 1)
+	run_cal "$log" -d "mma$PART" six --clear
+	sim_set "$IDX" orientation +X
+	run_cal "$log" -d "mma$PART" --samples "$n_face" six --face +X ||
+		log "$tag: the first face failed: exit $?"
+	sim_set "$IDX" orientation +Z
+	killed_run $CTRL_REG4 --samples "$n_face" six --face +Z
+	check_eq "$tag: the kill landed mid-run" 137 "$KILL_RC"
+	check_eq "$tag: it left the buffer enabled" 1 "$(cat "$DEV/buffer/enable")"
+	run_cal "$log" -d "mma$PART" --samples "$n_face" six --face +Z
+	check_eq "$tag: the face again exits 0" 0 $?
+	check "$tag: the run says the killed one did not finish" \
+		grep -q "the six run started at .* did not finish" "$log"
+	run_cal /tmp/show.$PART.log -d "mma$PART" --json show
+	check "$tag: the state holds both faces" \
+		sh -c "tr -d ' \n' </tmp/show.$PART.log | grep -q '\"six_faces_measured\":\[\"+X\",\"+Z\"\]'"
+	check "$tag: no unfinished-run journal is left" no_journal
+	run_cal "$log" -d "mma$PART" six --clear
+}
+
+# hup_run: SIGHUP (the terminal closed) ends the run with its rollback, as SIGINT does.
+hup_run() {
+	local tag="mma$PART flat sent SIGHUP" pid rc log=/tmp/hup.$PART.log
+	user_settings
+	sim_set "$IDX" stall_after_write "$CTRL_REG4 1000"
+	"$CAL" --store "$STORE" -d "mma$PART" flat >"$log" 2>&1 &
+	pid=$!
+	wait_for 30 stalling "$IDX"
+	kill -HUP "$pid"
+	wait "$pid"
+	rc=$?
+	sim_set "$IDX" stall_after_write "$CTRL_REG4 0"
+	grep -v '^  ' "$log" | tail -n 3 | sed 's/^/#   /'
+	check_eq "$tag: exits 4 (aborted procedure)" 4 "$rc"
+	check "$tag: it says it was interrupted" grep -q "interrupted" "$log"
+	check_eq "$tag: the as-found registers stay" "5 -7 3 " "$(off_regs "$IDX")"
+	check_user_settings "$tag"
+	check "$tag: no unfinished-run journal is left" no_journal
+}
+
+# kill_points PART IDX SEED LIST: the kill points of one part, in order.
+kill_points() {
+	PART=$1
+	IDX=$2
+	DEV=$(iio_dev_by_name "mma$PART")
+	sim_set "$IDX" seed "$3"
+	sim_set "$IDX" bias_ug $(seeded_bias "$3")
+	shift 3
+	for point in "$@"; do
+		case $point in
+		wait) flat_kill "while waiting for stillness" $CTRL_REG4 ;;
+		off-x) flat_kill "after its first OFF_X write" $OFF_X ;;
+		off-z) flat_kill "with all three registers written" $OFF_Z ;;
+		six) six_kill ;;
+		hup) hup_run ;;
+		esac
+	done
+}
+
+if helper_drv_up 8451; then
+	kill_points 8451 0 71 wait off-x off-z six hup
+	helper_drv_down
+fi
+bench_end
