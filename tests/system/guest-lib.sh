@@ -38,7 +38,7 @@ board_up() {
 # store_file: the saved calibration of the board (not the six-position state).
 store_file() {
 	for _f in "$STORE"/*.json; do
-		case $_f in *.six-state.json) continue ;; esac
+		case $_f in *.six-state.json | *.unfinished-run.json) continue ;; esac
 		[ -f "$_f" ] && echo "$_f" && return 0
 	done
 	return 1

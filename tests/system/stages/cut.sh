@@ -13,9 +13,10 @@ file=$(store_file) || { not_ok "a saved calibration exists before the cut" "none
 	done
 ) &
 echo "# bench-cut-ready"
-# Polls for the temporary file mkstemp() makes beside the store file.
+# Polls for the temporary file mkstemp() makes beside the store file (not the one of the
+# unfinished-run journal each run writes first: the cut is meant for the save).
 while :; do
-	for f in "$STORE"/.*.json.*; do
+	for f in "$STORE/.${file##*/}".*; do
 		if [ -e "$f" ]; then
 			echo "# bench-store-writing $f"
 			break
