@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include "accelcal/store_format.hpp"
+#include "device/device.hpp"
 
 using namespace accelcal;
 
@@ -66,6 +67,16 @@ TEST_CASE("corrupt store files are refused", "[store]") {
     }
 }
 
+TEST_CASE("a calibration made through iiod restores under the board's own key", "[store]") {
+    StoredCalibration c = sample_calibration();
+    c.store_key = "ip_10.0.0.1-label-imu0-serial-SN7";
+    c.device_key = "label-imu0";
+    const std::string text = encode_calibration(c);
+    CHECK(decode_calibration(text, "ip_10.0.0.1-label-imu0-serial-SN7").ok());
+    CHECK(decode_calibration(text, "label-imu0").ok());
+    CHECK_FALSE(decode_calibration(text, "label-imu1").ok());
+}
+
 TEST_CASE("a foreign store file is refused", "[store]") {
     auto r = decode_calibration(encode_calibration(sample_calibration()), "i2c-3-0x1d");
     REQUIRE_FALSE(r.ok());
@@ -75,6 +86,7 @@ TEST_CASE("a foreign store file is refused", "[store]") {
 TEST_CASE("six-position state round trip", "[store]") {
     SixPositionState s;
     s.store_key = "i2c-3-0x1c";
+    s.serial = "SN12";
     s.as_found_lsb = {4, 0, -2};
     s.counts_per_g = 4096;
     s.part_reading_g[face_index({Axis::x, -1})] = Vec3{-0.99, 0.01, 0.02};
@@ -83,6 +95,7 @@ TEST_CASE("six-position state round trip", "[store]") {
     auto back = decode_six_state(encode_six_state(s), "i2c-3-0x1c");
     REQUIRE(back.ok());
     CHECK(back->as_found_lsb == Triple{4, 0, -2});
+    CHECK(back->serial == "SN12");
     CHECK(back->counts_per_g == 4096);
     CHECK(back->part_reading_g[face_index({Axis::x, -1})].has_value());
     CHECK_FALSE(back->part_reading_g[face_index({Axis::x, +1})].has_value());
@@ -95,4 +108,20 @@ TEST_CASE("store file names are safe", "[store]") {
     CHECK(store_file_stem("i2c-3/0x1c") == "i2c-3_0x1c");
     CHECK(store_file_stem("../etc") == "_.._etc");
     CHECK(store_file_stem("") == "_");
+}
+
+TEST_CASE("one store key per board: the URI of a remote context and its serial", "[store]") {
+    DeviceInfo imu;
+    imu.name = "mma8451";
+    imu.label = "imu0";
+    const std::string local = board_store_key(imu, "", "SN1");
+    // Locally the boot unit restores without a serial: the key is the device's.
+    CHECK(local == stable_store_key(imu));
+    const std::string a = board_store_key(imu, "ip:10.0.0.1", "");
+    const std::string b = board_store_key(imu, "ip:10.0.0.2", "");
+    CHECK(a != b);
+    CHECK(a != local);
+    CHECK(board_store_key(imu, "ip:10.0.0.1", "SN1") != board_store_key(imu, "ip:10.0.0.1", "SN2"));
+    CHECK(board_store_key(imu, "ip:10.0.0.1", "SN1") != a);
+    CHECK(store_file_stem(a) == a);
 }

@@ -1,11 +1,12 @@
 # Boards the helper must refuse, each with a clear message and no register written:
 # a vibrating board, a bias beyond the register, a zero pose beyond it, a wrong face,
-# a corrupt or foreign saved file, and a second run on a busy device.
+# a corrupt or foreign saved file, a second run on a busy device, a -d that matches
+# two devices, and another board's saved calibration or six-position faces.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/helper/common.inc
 
-plan 23
+plan 31
 
 helper_drv_up 8451 seed=61 || exit 1
 
@@ -80,7 +81,34 @@ rc=$?
 check_eq "Ctrl-C: the first run exits 4" 4 "$rc"
 check "Ctrl-C: it says interrupted" grep -q "interrupted" /tmp/first.log
 check_eq "Ctrl-C: the registers are as found" "0 0 0 " "$(off_regs 0)"
-
 helper_drv_down
+
+# Two parts of one model share a name: -d by that name would calibrate whichever libiio
+# lists first, so it is refused; the id picks one.
+if helper_drv_up 8451,8451; then
+	run_cal /tmp/r.log -d mma8451 show
+	check_eq "-d matching two devices: exits 2" 2 $?
+	check "-d matching two devices: names both" grep -q "matches 2 devices" /tmp/r.log
+	id=$(basename "$DEV")
+	run_cal /tmp/r.log -d "$id" show
+	check_eq "-d by id picks one of them: exits 0" 0 $?
+
+	# The store is per device; --serial names the board. A saved calibration or
+	# six-position faces of board SN1 are refused for board SN2 (a board swapped into
+	# the slot), and kept for SN1.
+	run_cal /tmp/r.log -d "$id" --serial SN1 --samples 256 flat
+	check_eq "board SN1 calibrated: exits 0" 0 $?
+	run_cal /tmp/r.log -d "$id" --serial SN2 restore
+	check_eq "restore for SN2 of SN1's calibration: exits 5" 5 $?
+	check "... and names both boards" grep -q "made for board SN1, not SN2" /tmp/r.log
+	run_cal /tmp/r.log -d "$id" --serial SN1 restore
+	check_eq "restore for SN1: exits 0" 0 $?
+	sim_set 0 orientation +Z
+	run_cal /tmp/r.log -d "$id" --serial SN1 --samples 256 six --face +Z
+	run_cal /tmp/r.log -d "$id" --serial SN2 --samples 256 six --face +Z
+	check_eq "SN1's six-position faces refused for SN2: exits 2" 2 $?
+	run_cal /tmp/r.log -d "$id" six --clear
+	helper_drv_down
+fi
 dmesg_clean "no kernel warnings"
 bench_end

@@ -55,7 +55,12 @@ Result<nlohmann::json> unwrap(std::string_view text, const char* format,
     if (!payload.contains("store_key") || !payload["store_key"].is_string()) {
         return make_error(ErrorKind::store, "no device identity");
     }
-    if (payload["store_key"].get<std::string>() != expected_key) {
+    // A calibration made through iiod is keyed by the station's URI too; its device_key is
+    // the key the board itself uses, so a copy of the file restores on the board.
+    const bool device_key_matches = payload.contains("device_key") &&
+                                    payload["device_key"].is_string() &&
+                                    payload["device_key"].get<std::string>() == expected_key;
+    if (payload["store_key"].get<std::string>() != expected_key && !device_key_matches) {
         return make_error(ErrorKind::store,
                           fmt::format("belongs to device \"{}\", not \"{}\"",
                                       payload["store_key"].get<std::string>(), expected_key));
@@ -107,6 +112,7 @@ std::string string_or_empty(const nlohmann::json& payload, const char* key) {
 std::string encode_calibration(const StoredCalibration& c) {
     nlohmann::json payload{
         {"store_key", c.store_key},
+        {"device_key", c.device_key},
         {"procedure", c.procedure},
         {"serial", c.serial},
         {"saved_at", c.saved_at},
@@ -124,6 +130,7 @@ Result<StoredCalibration> decode_calibration(std::string_view text, std::string_
     }
     StoredCalibration c;
     c.store_key = (*payload)["store_key"].get<std::string>();
+    c.device_key = string_or_empty(*payload, "device_key");
     c.procedure = string_or_empty(*payload, "procedure");
     c.serial = string_or_empty(*payload, "serial");
     c.saved_at = string_or_empty(*payload, "saved_at");
@@ -159,6 +166,7 @@ std::string encode_six_state(const SixPositionState& s) {
     }
     nlohmann::json payload{
         {"store_key", s.store_key},
+        {"serial", s.serial},
         {"started_at", s.started_at},
         {"as_found_lsb", {s.as_found_lsb[0], s.as_found_lsb[1], s.as_found_lsb[2]}},
         {"counts_per_g", s.counts_per_g},
@@ -173,6 +181,7 @@ Result<SixPositionState> decode_six_state(std::string_view text, std::string_vie
     }
     SixPositionState s;
     s.store_key = (*payload)["store_key"].get<std::string>();
+    s.serial = string_or_empty(*payload, "serial");
     s.started_at = string_or_empty(*payload, "started_at");
     auto as_found = registers_from(payload->value("as_found_lsb", nlohmann::json{}));
     if (!as_found) {

@@ -192,7 +192,7 @@ class Command {
         if (name == "list") {
             return list();
         }
-        auto context = open_iio_context(global_.uri);
+        auto context = open_iio_context(global_.uri, global_.serial);
         if (!context) {
             return report_error(context.error());
         }
@@ -325,6 +325,7 @@ class Command {
     Result<void> save(const CalibrationRecord& record) const {
         StoredCalibration c;
         c.store_key = info_.store_key;
+        c.device_key = stable_store_key(info_);
         c.procedure = record.procedure;
         c.serial = record.serial;
         c.saved_at = record.timestamp;
@@ -350,6 +351,14 @@ class Command {
         if (!state) {
             return report_error(state.error());
         }
+        if (*state && !(**state).serial.empty() && !global_.serial.empty() &&
+            (**state).serial != global_.serial) {
+            return report_error(make_error(
+                ErrorKind::usage,
+                fmt::format("the six-position faces measured so far are board {}'s, not {}'s: "
+                            "finish that board or discard them with `six --clear`",
+                            (**state).serial, global_.serial)));
+        }
         auto step = run_six_fixture(env, p, *face, *state, persist);
         if (!step) {
             return report_error(step.error());
@@ -358,8 +367,13 @@ class Command {
             if (auto r = store_.clear_six_state(info_.store_key); !r) {
                 return report_error(r.error());
             }
-        } else if (auto r = store_.save_six_state(step->state); !r) {
-            return report_error(r.error());
+        } else {
+            if (!global_.serial.empty()) {
+                step->state.serial = global_.serial;
+            }
+            if (auto r = store_.save_six_state(step->state); !r) {
+                return report_error(r.error());
+            }
         }
         return emit(step->record);
     }
@@ -375,7 +389,7 @@ class Command {
     int report_error(const Error& error) { return reporter_.error(error, info_.store_key); }
 
     int list() {
-        auto context = open_iio_context(global_.uri);
+        auto context = open_iio_context(global_.uri, global_.serial);
         if (!context) {
             return report_error(context.error());
         }
@@ -548,6 +562,16 @@ class Command {
             return report_error(make_error(
                 ErrorKind::store, fmt::format("no saved calibration for {} in {}", info_.store_key,
                                               store_.directory().string())));
+        }
+        // The store is keyed by device, not board: a board swapped into the same slot, or
+        // re-serialised, must not take another board's calibration.
+        if (!global_.serial.empty() && !(**saved).serial.empty() &&
+            (**saved).serial != global_.serial) {
+            return report_error(make_error(
+                ErrorKind::store,
+                fmt::format("the saved calibration for {} was made for board {}, not {}: "
+                            "calibrate this board",
+                            info_.store_key, (**saved).serial, global_.serial)));
         }
         return write_registers((**saved).calibbias_lsb, "restore");
     }

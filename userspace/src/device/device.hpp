@@ -73,10 +73,17 @@ class DeviceContext {
     virtual Result<std::unique_ptr<AccelDevice>> open(std::string_view selector) = 0;
 };
 
-// `local:` or `ip:HOST[:PORT]` or any other libiio URI.
-Result<std::unique_ptr<DeviceContext>> open_iio_context(const std::string& uri);
+// `local:` or `ip:HOST[:PORT]` or any other libiio URI. Over anything but `local:` the
+// store key starts with the URI, and ends with `serial` when one is given: a station
+// reaches many boards at one address, and each must keep its own file, lock and state.
+Result<std::unique_ptr<DeviceContext>> open_iio_context(const std::string& uri,
+                                                        const std::string& serial = {});
 
 // label, else bus and address, else name.
 std::string stable_store_key(const DeviceInfo& info);
+// The store key of a device reached through `remote_uri` (empty: the local machine): the
+// URI, the stable key, and the board's serial when one is given.
+std::string board_store_key(const DeviceInfo& info, const std::string& remote_uri,
+                            const std::string& serial);
 
 }  // namespace accelcal

@@ -495,7 +495,13 @@ std::optional<std::array<iio_channel*, 3>> accel_channels(iio_device* device) {
     return channels;
 }
 
-DeviceInfo describe(iio_device* device, bool local) {
+// Where a context's devices are, for their store keys: empty for the local machine.
+struct ContextIdentity {
+    std::string remote_uri;
+    std::string serial;
+};
+
+DeviceInfo describe(iio_device* device, bool local, const ContextIdentity& identity) {
     DeviceInfo info;
     const char* id = iio_device_get_id(device);
     const char* name = iio_device_get_name(device);
@@ -506,13 +512,14 @@ DeviceInfo describe(iio_device* device, bool local) {
     if (local) {
         info.bus_address = local_bus_address(info.id);
     }
-    info.store_key = stable_store_key(info);
+    info.store_key = board_store_key(info, identity.remote_uri, identity.serial);
     return info;
 }
 
 class IioContext : public DeviceContext {
   public:
-    IioContext(ContextPtr context, bool local) : context_(std::move(context)), local_(local) {}
+    IioContext(ContextPtr context, bool local, ContextIdentity identity)
+        : context_(std::move(context)), local_(local), identity_(std::move(identity)) {}
 
     std::vector<DeviceInfo> accelerometers() override {
         std::vector<DeviceInfo> out;
@@ -520,7 +527,7 @@ class IioContext : public DeviceContext {
         for (unsigned int i = 0; i < n; ++i) {
             iio_device* device = iio_context_get_device(context_.get(), i);
             if (!iio_device_is_trigger(device) && accel_channels(device)) {
-                out.push_back(describe(device, local_));
+                out.push_back(describe(device, local_, identity_));
             }
         }
         return out;
@@ -564,24 +571,31 @@ class IioContext : public DeviceContext {
                               fmt::format("\"{}\" has no accel_x/y/z channels", selector));
         }
         return std::unique_ptr<AccelDevice>(std::make_unique<IioAccelDevice>(
-            context_, device, *channels, describe(device, local_), local_));
+            context_, device, *channels, describe(device, local_, identity_), local_));
     }
 
   private:
     ContextPtr context_;
     bool local_;
+    ContextIdentity identity_;
 };
 
 }  // namespace
 
-Result<std::unique_ptr<DeviceContext>> open_iio_context(const std::string& uri) {
+Result<std::unique_ptr<DeviceContext>> open_iio_context(const std::string& uri,
+                                                        const std::string& serial) {
     iio_context* raw_context = iio_create_context_from_uri(uri.c_str());
     if (raw_context == nullptr) {
         return device_error(fmt::format("opening IIO context \"{}\"", uri), errno);
     }
     ContextPtr context(raw_context, ContextDeleter{});
     const bool local = uri.rfind("local:", 0) == 0;
-    return std::unique_ptr<DeviceContext>(std::make_unique<IioContext>(std::move(context), local));
+    ContextIdentity identity;
+    if (!local) {
+        identity = {uri, serial};
+    }
+    return std::unique_ptr<DeviceContext>(
+        std::make_unique<IioContext>(std::move(context), local, std::move(identity)));
 }
 
 }  // namespace accelcal

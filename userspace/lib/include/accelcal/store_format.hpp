@@ -15,6 +15,9 @@ constexpr int store_format_version = 1;
 
 struct StoredCalibration {
     std::string store_key;
+    // The key the device has on its own machine (label, else bus and address, else name):
+    // differs from store_key for a board calibrated through iiod.
+    std::string device_key;
     std::string procedure;
     std::string serial;
     std::string saved_at;
@@ -31,6 +34,9 @@ Result<StoredCalibration> decode_calibration(std::string_view text, std::string_
 // Six-position fixture mode measures one face per command; this carries the faces between them.
 struct SixPositionState {
     std::string store_key;
+    // The board the faces so far belong to, when --serial named it: a fixture's next board
+    // must not inherit them.
+    std::string serial;
     std::string started_at;
     Triple as_found_lsb{};
     int counts_per_g = 0;
