@@ -6,7 +6,70 @@
 . /bench/tests/suites/helper/common.inc
 
 BOARDS=${BOARDS:-100}
+
+# realistic_board SEED: one board as parts come off a line, seeded: per axis a 0 g
+# offset in ug (nine in ten from the typical +/-17 mg after mounting, taken as 2 sigma
+# of a normal; one in ten from a tail uniform out to +/-200 mg, the helper's own offset
+# limit, inside the register's -250..+248 mg), a gain error in ppm uniform in the
+# datasheet's +/-2.6 %, and six cross-axis terms in ppm uniform in its +/-1 %. Prints
+# "BIAS3 | GAIN3 | CROSS6".
+realistic_board() {
+	awk -v s="$1" 'BEGIN {
+		srand(s)
+		for (i = 0; i < 3; i++) {
+			if (rand() < 0.9) {
+				# Box-Muller; 1 - rand() keeps the log finite
+				v = 8500 * sqrt(-2 * log(1 - rand())) * cos(6.283185307 * rand())
+			} else {
+				v = (2 * rand() - 1) * 200000
+			}
+			printf "%d ", v
+		}
+		printf "|"
+		for (i = 0; i < 3; i++) printf " %d", (2 * rand() - 1) * 26000
+		printf " |"
+		for (i = 0; i < 6; i++) printf " %d", (2 * rand() - 1) * 10000
+		printf "\n"
+	}'
+}
+
+# set_board IDX "BIAS3 | GAIN3 | CROSS6": the board's errors into the model.
+set_board() {
+	local _b _g _c
+	_b=${2%%|*}
+	_g=${2#*|}
+	_c=${_g#*|}
+	_g=${_g%%|*}
+	sim_set "$1" bias_ug $_b
+	sim_set "$1" gain_ppm $_g
+	sim_set "$1" cross_ppm $_c
+}
+
+# result_line METHOD PART BOARD "BOARD-PARAMS" EXTRA...: the model's true 0 g offset
+# (x y z) and flat's own target, the reading of the board lying exactly level with +Z
+# up, less (0, 0, 1 g): the offset plus Z's gain error on Z and the cross-axis terms of
+# Z's gravity on X (cross_ppm 2nd) and Y (4th), one ppm of 1 g being one ug (lx ly lz).
+result_line() {
+	local _m=$1 _p=$2 _n=$3 _g _c _extra _tx _ty _tz _gz _cxz _cyz
+	_g=${4#*|}
+	_c=${_g#*|}
+	_g=${_g%%|*}
+	shift 4
+	_extra="$*"
+	read -r _tx _ty _tz <"$BENCH_SIM_DEBUGFS/0/truth_offset_ug"
+	set -- $_g
+	_gz=$3
+	set -- $_c
+	_cxz=$2
+	_cyz=$4
+	echo "# result method=$_m part=$_p board=$_n x=$_tx y=$_ty z=$_tz lx=$((_tx + _cxz)) ly=$((_ty + _cyz)) lz=$((_tz + _gz)) $_extra"
+}
+
 ADDR=0x1c
+# The boards' offsets reach 200 mg and, with gain and cross-axis errors, read up to
+# 226 mg on one face: the bench measures the procedure, so it lets the helper correct
+# anything the register holds rather than fail a board on its 200 mg default limit.
+echo '{"offset_mg": 245}' >/tmp/bench-limits.json
 modprobe i2c-dev || { not_ok "load i2c-dev" "modprobe failed"; exit 1; }
 
 # The note's register writes, as its procedure gives them, to the part on BUS.
@@ -64,17 +127,17 @@ for part in 8451 8452 8453; do
 	board=1
 	while [ "$board" -le "$BOARDS" ]; do
 		seed=$((part * 1000 + board))
-		bias=$(seeded_bias "$seed")
+		params=$(realistic_board "$seed")
 
 		# The note's procedure, on the bare part over i2c-dev.
 		sim_load parts="$part" addrs=$ADDR seed=$seed >/dev/null || exit 1
-		sim_set 0 bias_ug $bias
+		set_board 0 "$params"
 		bus=$(sim_info 0 bus)
 		t0=$(now_s)
 		if note_procedure "$bus" "$part"; then
 			t1=$(now_s)
-			set -- $(sim_get 0 truth_offset_ug)
-			echo "# result method=note part=$part board=$board x=$1 y=$2 z=$3 wall_s=$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }') device_s=1.3"
+			result_line note "$part" "$board" "$params" \
+				wall_s=$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }') device_s=1.3
 		else
 			not_ok "note procedure, mma$part board $board" "i2c transfer failed"
 		fi
@@ -82,14 +145,14 @@ for part in 8451 8452 8453; do
 
 		# The helper, through the project's driver.
 		helper_drv_up "$part" seed=$seed >/dev/null || exit 1
-		sim_set 0 bias_ug $bias
+		set_board 0 "$params"
 		t0=$(now_s)
-		"$CAL" --store /tmp/bench-store -d "mma$part" --json flat >/tmp/bench.json 2>/dev/null
+		"$CAL" --store /tmp/bench-store --limits /tmp/bench-limits.json -d "mma$part" --json flat >/tmp/bench.json 2>/dev/null
 		rc=$?
 		t1=$(now_s)
 		dev_s=$(sed -n 's/^ *"device_time_s": \([0-9.e+-]*\),*$/\1/p' /tmp/bench.json)
-		set -- $(sim_get 0 truth_offset_ug)
-		echo "# result method=helper part=$part board=$board x=$1 y=$2 z=$3 wall_s=$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }') device_s=${dev_s:-0} rc=$rc"
+		result_line helper "$part" "$board" "$params" \
+			wall_s=$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }') device_s=${dev_s:-0} rc=$rc
 		[ "$rc" -eq 0 ] || not_ok "helper, mma$part board $board" "exit $rc"
 		helper_drv_down
 		board=$((board + 1))
