@@ -6,17 +6,26 @@
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/helper/common.inc
 
-plan 40
+plan 46
 
 mainline_part() { # part idx seed
-	local part=$1 idx=$2 seed=$3 tag="mainline mma$1" bias n_face face
+	local part=$1 idx=$2 seed=$3 tag="mainline mma$1" bias n_face face dev user_scale user_odr
 	local ml=/tmp/ml.$1.log
 	sim_set "$idx" seed "$seed"
 	bias=$(seeded_bias "$seed")
 	sim_set "$idx" bias_ug $bias
 	log "$tag: factory bias_ug $bias"
+	# The user runs at 8 g and 50 Hz: the helper measures at 2 g and 800 Hz, then puts
+	# both back (mainline has no LNOISE control to restore).
+	dev=$(iio_dev_by_name "mma$part")
+	tr ' ' '\n' <"$dev/in_accel_scale_available" | sort -g | tail -n 1 >"$dev/in_accel_scale"
+	echo 50 >"$dev/in_accel_sampling_frequency"
+	user_scale=$(cat "$dev/in_accel_scale")
+	user_odr=$(cat "$dev/in_accel_sampling_frequency")
 	run_cal "$ml" -d "mma$part" flat
 	check_eq "$tag: flat exits 0" 0 $? && check_truth "$idx" "$tag flat"
+	check_eq "$tag: the user's 8 g scale is back" "$user_scale" "$(cat "$dev/in_accel_scale")"
+	check_eq "$tag: the user's ODR is back" "$user_odr" "$(cat "$dev/in_accel_sampling_frequency")"
 
 	# Fixture-mode six-position from the flat result: the registers stay as found
 	# until the sixth face, then the part's own offset is nulled. Per face two fifths

@@ -9,7 +9,7 @@
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/helper/common.inc
 
-plan 45
+plan 52
 
 CTRL_REG4=45 # written when a capture starts: the buffer is being enabled
 OFF_X=47
@@ -45,26 +45,37 @@ no_journal() {
 	! ls "$STORE"/*mma$PART*unfinished-run* >/dev/null 2>&1
 }
 
-# The user's board: 4 g, 50 Hz and offsets of its own, all of which a run must keep.
+# user_settings RANGE LNOISE: the user's board, at RANGE g (4 or 8), LNOISE 0 or 1,
+# 50 Hz and offsets of its own, all of which a run must keep (the helper measures at
+# 2 g with LNOISE on).
 user_settings() {
-	tr ' ' '\n' <"$DEV/in_accel_scale_available" | sort -g | sed -n 2p >"$DEV/in_accel_scale"
+	local rank
+	case $1 in 4) rank=2 ;; 8) rank=3 ;; esac
+	# LNOISE is limited to 4 g: off before the range changes, on after.
+	echo 0 >"$DEV/in_accel_low_noise_en"
+	tr ' ' '\n' <"$DEV/in_accel_scale_available" | sort -g | sed -n ${rank}p >"$DEV/in_accel_scale"
+	echo "$2" >"$DEV/in_accel_low_noise_en"
 	echo 50 >"$DEV/in_accel_sampling_frequency"
 	echo 5 >"$DEV/in_accel_x_calibbias"
 	echo -7 >"$DEV/in_accel_y_calibbias"
 	echo 3 >"$DEV/in_accel_z_calibbias"
 	USER_SCALE=$(cat "$DEV/in_accel_scale")
 	USER_ODR=$(cat "$DEV/in_accel_sampling_frequency")
+	USER_LNOISE=$(cat "$DEV/in_accel_low_noise_en")
+	log "mma$PART: the user's board at $1 g (scale $USER_SCALE), LNOISE $USER_LNOISE, $USER_ODR Hz"
 }
 
 check_user_settings() {
 	check_eq "$1: the user's scale is back" "$USER_SCALE" "$(cat "$DEV/in_accel_scale")"
 	check_eq "$1: the user's ODR is back" "$USER_ODR" "$(cat "$DEV/in_accel_sampling_frequency")"
+	check_eq "$1: the user's LNOISE setting is back" "$USER_LNOISE" "$(cat "$DEV/in_accel_low_noise_en")"
 }
 
-# flat_kill TAG REG: flat killed inside the stall after REG's write, then flat again.
+# flat_kill TAG REG RANGE LNOISE: flat killed inside the stall after REG's write, on a
+# board the user runs at RANGE and LNOISE, then flat again.
 flat_kill() {
 	local tag="mma$PART flat killed $1" reg=$2 writes next=/tmp/next.$PART.log
-	user_settings
+	user_settings "$3" "$4"
 	writes=$(off_writes "$IDX")
 	killed_run "$reg" flat
 	check_eq "$tag: the kill landed mid-run" 137 "$KILL_RC"
@@ -92,7 +103,7 @@ flat_kill() {
 # six_kill: six in fixture mode, killed while measuring its second face.
 six_kill() {
 	local tag="mma$PART six killed on its second face" n_face log=/tmp/six.$PART.log
-	user_settings
+	user_settings 4 1
 	n_face=$(six_samples "$IDX" "$PART" 1)
 	run_cal "$log" -d "mma$PART" six --clear
 	sim_set "$IDX" orientation +X
@@ -110,13 +121,14 @@ six_kill() {
 	check "$tag: the state holds both faces" \
 		sh -c "tr -d ' \n' </tmp/show.$PART.log | grep -q '\"six_faces_measured\":\[\"+X\",\"+Z\"\]'"
 	check "$tag: no unfinished-run journal is left" no_journal
+	check_user_settings "$tag"
 	run_cal "$log" -d "mma$PART" six --clear
 }
 
 # hup_run: SIGHUP (the terminal closed) ends the run with its rollback, as SIGINT does.
 hup_run() {
 	local tag="mma$PART flat sent SIGHUP" pid rc log=/tmp/hup.$PART.log
-	user_settings
+	user_settings 8 0
 	sim_set "$IDX" stall_after_write "$CTRL_REG4 1000"
 	"$CAL" --store "$STORE" -d "mma$PART" flat >"$log" 2>&1 &
 	pid=$!
@@ -143,9 +155,9 @@ kill_points() {
 	shift 3
 	for point in "$@"; do
 		case $point in
-		wait) flat_kill "while waiting for stillness" $CTRL_REG4 ;;
-		off-x) flat_kill "after its first OFF_X write" $OFF_X ;;
-		off-z) flat_kill "with all three registers written" $OFF_Z ;;
+		wait) flat_kill "while waiting for stillness" $CTRL_REG4 4 1 ;;
+		off-x) flat_kill "after its first OFF_X write" $OFF_X 8 0 ;;
+		off-z) flat_kill "with all three registers written" $OFF_Z 4 0 ;;
 		six) six_kill ;;
 		hup) hup_run ;;
 		esac
