@@ -16,6 +16,7 @@
 #include "accelcal/conversions.hpp"
 #include "app/lock.hpp"
 #include "app/procedures.hpp"
+#include "app/recovery.hpp"
 #include "app/store.hpp"
 #include "device/device.hpp"
 
@@ -191,7 +192,7 @@ class Command {
         if (name == "list") {
             return list();
         }
-        auto context = open_iio_context(global_.uri);
+        auto context = open_iio_context(global_.uri, global_.serial);
         if (!context) {
             return report_error(context.error());
         }
@@ -217,6 +218,13 @@ class Command {
         if (!lock) {
             return report_error(lock.error());
         }
+        auto recovered = recover_unfinished_run(store_, *device_);
+        if (!recovered) {
+            return report_error(recovered.error());
+        }
+        for (const std::string& note : *recovered) {
+            std::cerr << "iio-accel-cal: " << note << std::endl;
+        }
         if (name == "reset") {
             return write_registers({0, 0, 0}, "reset");
         }
@@ -228,25 +236,49 @@ class Command {
         if (!saved) {
             return report_error(saved.error());
         }
+        if (name == "six" && options.six_clear) {
+            return clear_six_state();
+        }
+        auto journal = RunJournal::begin(store_, *device_, name, procedure_options->timestamp);
+        if (!journal) {
+            return report_error(journal.error());
+        }
+        const int code = run_procedure(name, options, *procedure_options);
+        if (const auto kept = journal->close(); kept) {
+            std::cerr << "iio-accel-cal: " << *kept << std::endl;
+        }
+        return code;
+    }
+
+  private:
+    int run_procedure(const std::string& name, const CommandOptions& options,
+                      const ProcedureOptions& procedure_options) {
         TerminalFeedback feedback;
         const ProcedureEnv env{*device_, feedback, cancel_};
         const Persist persist = [this](const CalibrationRecord& record) { return save(record); };
         if (name == "flat") {
-            return finish(run_flat(env, *procedure_options, persist));
+            return finish(run_flat(env, procedure_options, persist));
         }
         if (name == "zero") {
-            return finish(run_zero(env, *procedure_options, persist));
+            return finish(run_zero(env, procedure_options, persist));
         }
         if (name == "verify") {
-            return finish(run_verify(env, *procedure_options));
+            return finish(run_verify(env, procedure_options));
         }
         if (name == "six") {
-            return six(env, *procedure_options, options, persist);
+            return six(env, procedure_options, options, persist);
         }
         return report_error(make_error(ErrorKind::usage, "no command given; see --help"));
     }
 
-  private:
+    int clear_six_state() {
+        if (auto r = store_.clear_six_state(info_.store_key); !r) {
+            return report_error(r.error());
+        }
+        std::cerr << "six-position state discarded for " << info_.store_key << std::endl;
+        return exit_pass;
+    }
+
     Result<Limits> load_limits() const {
         if (global_.limits_file.empty()) {
             return Limits{};
@@ -293,6 +325,7 @@ class Command {
     Result<void> save(const CalibrationRecord& record) const {
         StoredCalibration c;
         c.store_key = info_.store_key;
+        c.device_key = stable_store_key(info_);
         c.procedure = record.procedure;
         c.serial = record.serial;
         c.saved_at = record.timestamp;
@@ -305,13 +338,6 @@ class Command {
 
     int six(const ProcedureEnv& env, const ProcedureOptions& p, const CommandOptions& options,
             const Persist& persist) {
-        if (options.six_clear) {
-            if (auto r = store_.clear_six_state(info_.store_key); !r) {
-                return report_error(r.error());
-            }
-            std::cerr << "six-position state discarded for " << info_.store_key << std::endl;
-            return exit_pass;
-        }
         if (options.six_face.empty()) {
             return finish(run_six_operator(env, p, persist));
         }
@@ -325,6 +351,14 @@ class Command {
         if (!state) {
             return report_error(state.error());
         }
+        if (*state && !(**state).serial.empty() && !global_.serial.empty() &&
+            (**state).serial != global_.serial) {
+            return report_error(make_error(
+                ErrorKind::usage,
+                fmt::format("the six-position faces measured so far are board {}'s, not {}'s: "
+                            "finish that board or discard them with `six --clear`",
+                            (**state).serial, global_.serial)));
+        }
         auto step = run_six_fixture(env, p, *face, *state, persist);
         if (!step) {
             return report_error(step.error());
@@ -333,8 +367,13 @@ class Command {
             if (auto r = store_.clear_six_state(info_.store_key); !r) {
                 return report_error(r.error());
             }
-        } else if (auto r = store_.save_six_state(step->state); !r) {
-            return report_error(r.error());
+        } else {
+            if (!global_.serial.empty()) {
+                step->state.serial = global_.serial;
+            }
+            if (auto r = store_.save_six_state(step->state); !r) {
+                return report_error(r.error());
+            }
         }
         return emit(step->record);
     }
@@ -350,7 +389,7 @@ class Command {
     int report_error(const Error& error) { return reporter_.error(error, info_.store_key); }
 
     int list() {
-        auto context = open_iio_context(global_.uri);
+        auto context = open_iio_context(global_.uri, global_.serial);
         if (!context) {
             return report_error(context.error());
         }
@@ -523,6 +562,16 @@ class Command {
             return report_error(make_error(
                 ErrorKind::store, fmt::format("no saved calibration for {} in {}", info_.store_key,
                                               store_.directory().string())));
+        }
+        // The store is keyed by device, not board: a board swapped into the same slot, or
+        // re-serialised, must not take another board's calibration.
+        if (!global_.serial.empty() && !(**saved).serial.empty() &&
+            (**saved).serial != global_.serial) {
+            return report_error(make_error(
+                ErrorKind::store,
+                fmt::format("the saved calibration for {} was made for board {}, not {}: "
+                            "calibrate this board",
+                            info_.store_key, (**saved).serial, global_.serial)));
         }
         return write_registers((**saved).calibbias_lsb, "restore");
     }

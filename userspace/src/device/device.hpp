@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,6 +58,11 @@ class AccelDevice {
     virtual SamplingPath sampling_path() const = 0;
     // Why sampling fell back to raw reads, if it did.
     virtual std::string sampling_note() const { return {}; }
+
+    // A program killed while capturing leaves the device's buffer enabled, and the driver
+    // then refuses every settings change. Disables a buffer whose holder no longer exists
+    // and says so; a buffer that a live program holds is an error naming that program.
+    virtual Result<std::optional<std::string>> release_abandoned_buffer() = 0;
 };
 
 class DeviceContext {
@@ -67,10 +73,17 @@ class DeviceContext {
     virtual Result<std::unique_ptr<AccelDevice>> open(std::string_view selector) = 0;
 };
 
-// `local:` or `ip:HOST[:PORT]` or any other libiio URI.
-Result<std::unique_ptr<DeviceContext>> open_iio_context(const std::string& uri);
+// `local:` or `ip:HOST[:PORT]` or any other libiio URI. Over anything but `local:` the
+// store key starts with the URI, and ends with `serial` when one is given: a station
+// reaches many boards at one address, and each must keep its own file, lock and state.
+Result<std::unique_ptr<DeviceContext>> open_iio_context(const std::string& uri,
+                                                        const std::string& serial = {});
 
 // label, else bus and address, else name.
 std::string stable_store_key(const DeviceInfo& info);
+// The store key of a device reached through `remote_uri` (empty: the local machine): the
+// URI, the stable key, and the board's serial when one is given.
+std::string board_store_key(const DeviceInfo& info, const std::string& remote_uri,
+                            const std::string& serial);
 
 }  // namespace accelcal

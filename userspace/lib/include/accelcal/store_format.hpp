@@ -15,6 +15,9 @@ constexpr int store_format_version = 1;
 
 struct StoredCalibration {
     std::string store_key;
+    // The key the device has on its own machine (label, else bus and address, else name):
+    // differs from store_key for a board calibrated through iiod.
+    std::string device_key;
     std::string procedure;
     std::string serial;
     std::string saved_at;
@@ -31,6 +34,9 @@ Result<StoredCalibration> decode_calibration(std::string_view text, std::string_
 // Six-position fixture mode measures one face per command; this carries the faces between them.
 struct SixPositionState {
     std::string store_key;
+    // The board the faces so far belong to, when --serial named it: a fixture's next board
+    // must not inherit them.
+    std::string serial;
     std::string started_at;
     Triple as_found_lsb{};
     int counts_per_g = 0;
@@ -42,6 +48,29 @@ struct SixPositionState {
 
 std::string encode_six_state(const SixPositionState& state);
 Result<SixPositionState> decode_six_state(std::string_view text, std::string_view expected_key);
+
+// The settings a procedure changes and puts back.
+struct DeviceSettings {
+    double scale = 0.0;
+    double odr = 0.0;
+    std::optional<int> oversampling;
+    std::optional<bool> low_noise;
+    bool operator==(const DeviceSettings&) const = default;
+};
+
+// The device as a run found it, on disk until the run has put it back or saved a new
+// calibration: a run killed before its guards act (SIGKILL, a crash, the station losing
+// power) is undone by the next run from this.
+struct UnfinishedRun {
+    std::string store_key;
+    std::string command;
+    std::string started_at;
+    DeviceSettings settings;
+    Triple calibbias_lsb{};
+};
+
+std::string encode_unfinished_run(const UnfinishedRun& run);
+Result<UnfinishedRun> decode_unfinished_run(std::string_view text, std::string_view expected_key);
 
 // A file name for a store key: the key with anything but [A-Za-z0-9._-] replaced.
 std::string store_file_stem(std::string_view store_key);
