@@ -61,7 +61,10 @@ TEST_CASE("a record renders as JSON and as a table", "[record]") {
     r.faces.push_back({"+Z", {0.01, -0.008, 1.02}, {0.001, 0.001, 0.001}, 256});
     r.checks.push_back({"residual_mg", 0.4, 1.5, true});
     r.pass = true;
-    const nlohmann::json doc = to_json(r);
+    const nlohmann::json doc = to_json(r, "flat --face +Z");
+    CHECK(doc["schema_version"] == record_schema_version);
+    CHECK(doc["command"] == "flat --face +Z");
+    CHECK(doc["device"] == to_json(r.device));
     CHECK(doc["serial"] == "SN42");
     CHECK(doc["as_left"]["calibbias_lsb"][2] == -9);
     CHECK(doc["as_left"]["calibbias_mg"][2].get<double>() == Catch::Approx(-17.578125));
@@ -71,4 +74,35 @@ TEST_CASE("a record renders as JSON and as a table", "[record]") {
     const std::string table = render_table(r);
     CHECK(table.find("as-left register LSB") != std::string::npos);
     CHECK(table.find("result: PASS") != std::string::npos);
+}
+
+TEST_CASE("every kind of record starts with the same header", "[record]") {
+    RecordHeader header{"restore --if-present", {}, "SN7", "0.1.0", "2026-12-13T21:08:23Z"};
+    header.device.id = "iio:device1";
+    header.device.store_key = "board-accel";
+    const nlohmann::json doc = to_json(header);
+    CHECK(doc["schema_version"] == 2);
+    CHECK(doc["command"] == "restore --if-present");
+    CHECK(doc["device"]["id"] == "iio:device1");
+    CHECK(doc["device"]["store_key"] == "board-accel");
+    CHECK(doc["serial"] == "SN7");
+    CHECK(doc["timestamp"] == "2026-12-13T21:08:23Z");
+
+    // A run that failed before opening a device still has a device object, of empty strings,
+    // so a reader never meets a second shape.
+    const nlohmann::json none = to_json(RecordHeader{});
+    REQUIRE(none["device"].is_object());
+    for (const char* key : {"id", "name", "label", "bus_address", "store_key"}) {
+        CHECK(none["device"][key] == "");
+    }
+
+    CalibrationRecord r;
+    r.device = header.device;
+    r.serial = header.serial;
+    r.tool_version = header.tool_version;
+    r.timestamp = header.timestamp;
+    const nlohmann::json record = to_json(r, header.command);
+    for (const auto& [key, value] : doc.items()) {
+        CHECK(record[key] == value);
+    }
 }

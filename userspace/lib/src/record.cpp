@@ -21,17 +21,24 @@ nlohmann::json triple_json(const Triple& t) {
 
 }  // namespace
 
-nlohmann::json to_json(const CalibrationRecord& r) {
-    nlohmann::json doc;
+nlohmann::json to_json(const DeviceInfo& device) {
+    return {{"id", device.id},
+            {"name", device.name},
+            {"label", device.label},
+            {"bus_address", device.bus_address},
+            {"store_key", device.store_key}};
+}
+
+nlohmann::json to_json(const RecordHeader& header) {
+    return {{"schema_version", record_schema_version}, {"command", header.command},
+            {"device", to_json(header.device)},        {"serial", header.serial},
+            {"tool_version", header.tool_version},     {"timestamp", header.timestamp}};
+}
+
+nlohmann::json to_json(const CalibrationRecord& r, std::string_view command) {
+    nlohmann::json doc = to_json(
+        RecordHeader{std::string(command), r.device, r.serial, r.tool_version, r.timestamp});
     doc["procedure"] = r.procedure;
-    doc["tool_version"] = r.tool_version;
-    doc["timestamp"] = r.timestamp;
-    doc["serial"] = r.serial;
-    doc["device"] = {{"id", r.device.id},
-                     {"name", r.device.name},
-                     {"label", r.device.label},
-                     {"bus_address", r.device.bus_address},
-                     {"store_key", r.device.store_key}};
     doc["counts_per_g"] = r.counts_per_g;
     doc["as_found"] = {
         {"calibbias_lsb", triple_json(r.as_found_lsb)},

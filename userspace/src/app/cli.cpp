@@ -2,14 +2,20 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -36,9 +42,15 @@ struct GlobalOptions {
     std::string serial;
     std::string store_dir = "/var/lib/iio-accel-cal";
     std::size_t samples = 0;
-    double odr = 0.0;
-    double timeout_s = 60.0;
+    std::optional<double> odr;
+    double timeout_s = std::chrono::duration<double>(ProcedureOptions{}.timeout).count();
 };
+
+// An hour: a station waits seconds for a still board and an operator takes minutes to turn
+// one; a run still waiting after that holds the device's lock for a board nobody handles.
+constexpr double max_timeout_s = 3600.0;
+// The family's fastest output data rate (MMA8451Q/8452Q/8453Q data sheets).
+constexpr double max_odr_hz = 800.0;
 
 struct CommandOptions {
     std::string face = "+Z";
@@ -71,6 +83,59 @@ std::string utc_timestamp() {
     std::strftime(text.data(), text.size(), "%Y-%m-%dT%H:%M:%SZ", &parts);
     return text.data();
 }
+
+// CLI11's range checks let nan through (every comparison with it is false) and its
+// conversion reads "inf" as a number, so the text is checked here before it is converted.
+CLI::Validator positive_finite_at_most(double at_most, const std::string& unit) {
+    return CLI::Validator(
+        [at_most, unit](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double value = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != '\0' || !std::isfinite(value) || value <= 0.0 ||
+                value > at_most) {
+                return fmt::format("{} is not a number of {} over 0 and at most {}", text, unit,
+                                   at_most);
+            }
+            return {};
+        },
+        fmt::format("(0, {}]", at_most));
+}
+
+// The --log file, opened for append when the run starts, so that a path that cannot be
+// written stops the run before the device is touched, and held open so that every line
+// goes to the file that was checked.
+class LogFile {
+  public:
+    static Result<LogFile> open(const std::string& path) {
+        std::ofstream stream(path, std::ios::app);
+        if (!stream) {
+            return make_error(
+                ErrorKind::store,
+                fmt::format("--log {}: cannot open it to append: {}", path, std::strerror(errno)));
+        }
+        return LogFile(path, std::move(stream));
+    }
+
+    // Flushed line by line: a write error must show while the run can still fail, and a
+    // line left in the buffer is lost with the station.
+    Result<void> append(const nlohmann::json& doc) {
+        errno = 0;
+        stream_ << doc.dump() << '\n' << std::flush;
+        if (!stream_) {
+            return make_error(ErrorKind::store,
+                              fmt::format("--log {}: the record could not be written: {}", path_,
+                                          errno != 0 ? std::strerror(errno) : "write error"));
+        }
+        return success();
+    }
+
+  private:
+    LogFile(std::string path, std::ofstream stream)
+        : path_(std::move(path)), stream_(std::move(stream)) {}
+
+    std::string path_;
+    std::ofstream stream_;
+};
 
 class TerminalFeedback : public Feedback {
   public:
@@ -108,71 +173,80 @@ class TerminalFeedback : public Feedback {
     bool in_progress_ = false;
 };
 
-// Where results go: a table or JSON on stdout, errors on stderr, and --log lines.
+// Where results go: a table or JSON on stdout, errors on stderr, and a line each in the
+// --log file. A document the log did not take fails the run with exit 5 whatever it says:
+// the log is the board's history, and a board without one has to be run again.
 class Reporter {
   public:
-    explicit Reporter(const GlobalOptions& global) : global_(global) {}
+    Reporter(bool json, std::optional<LogFile>& log) : json_(json), log_(log) {}
 
-    int record(const CalibrationRecord& record) const {
-        const nlohmann::json doc = to_json(record);
-        if (global_.json) {
+    int record(const CalibrationRecord& record, std::string_view command) {
+        const nlohmann::json doc = to_json(record, command);
+        if (json_) {
             std::cout << doc.dump(2) << std::endl;
         } else {
             std::cout << render_table(record);
         }
-        append_log(doc);
-        return record.pass ? exit_pass : exit_limits_failed;
+        return logged(doc, record.pass ? exit_pass : exit_limits_failed);
     }
 
     // A register write outside a procedure (reset, restore): `text` for the tty.
-    int action(const nlohmann::json& doc, const std::string& text) const {
-        if (global_.json) {
+    int action(const nlohmann::json& doc, const std::string& text) {
+        if (json_) {
             std::cout << doc.dump(2) << std::endl;
         } else {
             std::cout << text;
         }
-        append_log(doc);
-        return exit_pass;
+        return logged(doc, exit_pass);
     }
 
-    int error(const Error& error, const std::string& device_key) const {
+    int error(const Error& error, const RecordHeader& header) {
         const int code = exit_code_for(error);
         std::cerr << "iio-accel-cal: " << error.message << std::endl;
-        nlohmann::json doc{{"pass", false},
-                           {"error", error.message},
-                           {"exit_code", code},
-                           {"serial", global_.serial},
-                           {"device", device_key},
-                           {"tool_version", IIO_ACCEL_CAL_VERSION},
-                           {"timestamp", utc_timestamp()}};
-        if (global_.json) {
+        nlohmann::json doc = to_json(header);
+        doc["pass"] = false;
+        doc["error"] = error.message;
+        doc["exit_code"] = code;
+        if (json_) {
             std::cout << doc.dump(2) << std::endl;
         }
-        append_log(doc);
-        return code;
+        return logged(doc, code);
     }
 
   private:
-    void append_log(const nlohmann::json& doc) const {
-        if (global_.log_file.empty()) {
-            return;
+    int logged(const nlohmann::json& doc, int code) {
+        if (!log_) {
+            return code;
         }
-        std::ofstream log(global_.log_file, std::ios::app);
-        log << doc.dump() << "\n";
-        if (!log) {
-            std::cerr << "iio-accel-cal: cannot append to " << global_.log_file << std::endl;
+        if (auto written = log_->append(doc); !written) {
+            std::cerr << "iio-accel-cal: " << written.error().message << std::endl;
+            return exit_store_error;
         }
+        return code;
     }
 
-    const GlobalOptions& global_;
+    bool json_;
+    std::optional<LogFile>& log_;
 };
 
 class Command {
   public:
-    Command(const GlobalOptions& global, const CancelToken& cancel)
-        : global_(global), cancel_(cancel), reporter_(global), store_(global.store_dir) {}
+    Command(const GlobalOptions& global, std::string command, const CancelToken& cancel)
+        : global_(global),
+          command_(std::move(command)),
+          started_at_(utc_timestamp()),
+          cancel_(cancel),
+          reporter_(global.json, log_),
+          store_(global.store_dir) {}
 
     int run(const std::string& name, const CommandOptions& options) {
+        if (!global_.log_file.empty()) {
+            auto log = LogFile::open(global_.log_file);
+            if (!log) {
+                return report_error(log.error());
+            }
+            log_.emplace(std::move(*log));
+        }
         auto limits = load_limits();
         if (!limits) {
             return report_error(limits.error());
@@ -254,7 +328,15 @@ class Command {
         std::ifstream in(global_.limits_file);
         if (!in) {
             return make_error(ErrorKind::usage,
-                              fmt::format("cannot read limits file {}", global_.limits_file));
+                              fmt::format("cannot read limits file {}: {}", global_.limits_file,
+                                          std::strerror(errno)));
+        }
+        // A directory opens, and the stream hides its read error as an empty text.
+        std::error_code ec;
+        if (std::filesystem::is_directory(global_.limits_file, ec)) {
+            return make_error(
+                ErrorKind::usage,
+                fmt::format("cannot read limits file {}: a directory", global_.limits_file));
         }
         std::ostringstream text;
         text << in.rdbuf();
@@ -272,21 +354,20 @@ class Command {
         if (global_.samples > 0) {
             p.samples = global_.samples;
         }
-        if (global_.odr > 0.0) {
-            p.odr = global_.odr;
-        }
+        p.odr = global_.odr;
         const std::optional<Face> face = parse_face(options.face);
         if (!face) {
             return make_error(ErrorKind::usage,
                               fmt::format("--face {}: use +X -X +Y -Y +Z or -Z", options.face));
         }
         p.face = *face;
-        p.timeout = std::chrono::milliseconds(static_cast<long>(global_.timeout_s * 1000));
+        p.timeout = std::chrono::duration_cast<std::chrono::milliseconds>(
+            std::chrono::duration<double>(global_.timeout_s));
         p.six_method =
             options.method == "midpoint" ? SixMethod::midpoint : SixMethod::mean_of_zero_g_faces;
         p.serial = global_.serial;
         p.tool_version = IIO_ACCEL_CAL_VERSION;
-        p.timestamp = utc_timestamp();
+        p.timestamp = started_at_;
         return p;
     }
 
@@ -346,8 +427,13 @@ class Command {
         return emit(*record);
     }
 
-    int emit(const CalibrationRecord& record) { return reporter_.record(record); }
-    int report_error(const Error& error) { return reporter_.error(error, info_.store_key); }
+    int emit(const CalibrationRecord& record) { return reporter_.record(record, command_); }
+    int report_error(const Error& error) { return reporter_.error(error, header()); }
+
+    // info_ is empty until the device is open, and so is the header's device then.
+    RecordHeader header() const {
+        return {command_, info_, global_.serial, IIO_ACCEL_CAL_VERSION, started_at_};
+    }
 
     int list() {
         auto context = open_iio_context(global_.uri);
@@ -357,18 +443,20 @@ class Command {
         nlohmann::json devices = nlohmann::json::array();
         for (const DeviceInfo& d : (*context)->accelerometers()) {
             if (global_.json) {
-                devices.push_back({{"id", d.id},
-                                   {"name", d.name},
-                                   {"label", d.label},
-                                   {"bus_address", d.bus_address},
-                                   {"store_key", d.store_key}});
+                devices.push_back(to_json(d));
             } else {
                 std::cout << fmt::format("{}\t{}\t{}\t{}\n", d.id, d.name,
                                          d.label.empty() ? "-" : d.label, d.store_key);
             }
         }
         if (global_.json) {
-            std::cout << devices.dump(2) << std::endl;
+            // Many devices, so no `device`; the rest of a header, for the same readers.
+            const nlohmann::json doc{{"schema_version", record_schema_version},
+                                     {"command", command_},
+                                     {"tool_version", IIO_ACCEL_CAL_VERSION},
+                                     {"timestamp", started_at_},
+                                     {"devices", devices}};
+            std::cout << doc.dump(2) << std::endl;
         }
         return exit_pass;
     }
@@ -388,18 +476,12 @@ class Command {
         }
         auto saved = store_.load(info_.store_key);
         auto state = store_.load_six_state(info_.store_key);
-        nlohmann::json doc{{"device",
-                            {{"id", info_.id},
-                             {"name", info_.name},
-                             {"label", info_.label},
-                             {"bus_address", info_.bus_address},
-                             {"store_key", info_.store_key}}},
-                           {"scale", *scale},
-                           {"sampling_frequency", *odr},
-                           {"calibbias_lsb", {(*calibbias)[0], (*calibbias)[1], (*calibbias)[2]}},
-                           {"calibbias_mg",
-                            {off_lsb_to_mg((*calibbias)[0]), off_lsb_to_mg((*calibbias)[1]),
-                             off_lsb_to_mg((*calibbias)[2])}}};
+        nlohmann::json doc = to_json(header());
+        doc["scale"] = *scale;
+        doc["sampling_frequency"] = *odr;
+        doc["calibbias_lsb"] = {(*calibbias)[0], (*calibbias)[1], (*calibbias)[2]};
+        doc["calibbias_mg"] = {off_lsb_to_mg((*calibbias)[0]), off_lsb_to_mg((*calibbias)[1]),
+                               off_lsb_to_mg((*calibbias)[2])};
         if (auto cpg = counts_per_g_from_scale(*scale); cpg) {
             doc["counts_per_g"] = *cpg;
         }
@@ -496,12 +578,10 @@ class Command {
     }
 
     nlohmann::json action_record(const std::string& what) const {
-        return {{"procedure", what},
-                {"device", info_.store_key},
-                {"serial", global_.serial},
-                {"timestamp", utc_timestamp()},
-                {"tool_version", IIO_ACCEL_CAL_VERSION},
-                {"pass", true}};
+        nlohmann::json doc = to_json(header());
+        doc["procedure"] = what;
+        doc["pass"] = true;
+        return doc;
     }
 
     // restore --if-present on a board with no saved file: a pass that wrote nothing.
@@ -528,13 +608,37 @@ class Command {
     }
 
     const GlobalOptions& global_;
+    const std::string command_;
+    const std::string started_at_;
     const CancelToken& cancel_;
+    std::optional<LogFile> log_;  // before reporter_, which writes to it
     Reporter reporter_;
     CalibrationStore store_;
     Limits limits_;
     AccelDevice* device_ = nullptr;
     DeviceInfo info_;
 };
+
+// The records' `command`: the subcommand and those of its options that choose what it
+// does, in one spelling whatever the order given, so a log can be grouped by it. Global
+// options (--odr, --samples, ...) are not in it.
+std::string command_text(const std::string& name, const CommandOptions& options) {
+    if (name == "flat") {
+        return "flat --face " + options.face;
+    }
+    if (name == "six") {
+        if (options.six_clear) {
+            return "six --clear";
+        }
+        const std::string method = " --method " + options.method;
+        return options.six_face.empty() ? "six" + method
+                                        : "six --face " + options.six_face + method;
+    }
+    if (name == "restore" && options.restore_if_present) {
+        return "restore --if-present";
+    }
+    return name;
+}
 
 }  // namespace
 
@@ -553,21 +657,34 @@ int run_cli(int argc, char** argv, const CancelToken& cancel) {
     app.add_option("--uri", global.uri, "libiio context URI: local: or ip:HOST")
         ->capture_default_str();
     app.add_flag("--json", global.json, "print the result as JSON on stdout");
-    app.add_option("--log", global.log_file, "append one JSON line per run to FILE");
+    app.add_option("--log", global.log_file,
+                   "append one JSON line per run to FILE; a FILE that cannot be opened or "
+                   "written fails the run (exit 5)")
+        ->option_text("FILE");
+    const Limits limits;
     app.add_option("--limits", global.limits_file,
-                   "JSON pass/fail limits: offset_mg, sensitivity_error_pct, noise_mg, "
-                   "residual_mg");
+                   fmt::format("JSON pass/fail limits (defaults): offset_mg ({}), "
+                               "sensitivity_error_pct ({}), noise_mg ({}), residual_mg ({})",
+                               limits.max_offset_mg, limits.max_sensitivity_error_pct,
+                               limits.max_noise_mg, limits.max_residual_mg));
     app.add_option("--serial", global.serial, "board serial number for the records");
     app.add_option("--store", global.store_dir, "directory of saved calibrations")
         ->capture_default_str();
+    const ProcedureOptions procedure;
     app.add_option("--samples", global.samples,
-                   "samples per measurement (default: from the measured noise, so it adds at "
-                   "most 0.2 mg at 3 sigma)")
+                   fmt::format("samples per measurement (default: from the measured noise, so "
+                               "that it adds at most {} mg at {} sigma, up to {})",
+                               procedure.noise_target_g * 1e3, procedure.noise_sigmas,
+                               procedure.max_samples))
         ->check(CLI::Range(std::size_t{16}, std::size_t{1000000}));
-    app.add_option("--odr", global.odr, "sampling frequency to calibrate at, Hz (default 100)");
-    app.add_option("--timeout", global.timeout_s,
-                   "seconds to wait for a still board or a face (default 60)")
-        ->check(CLI::PositiveNumber);
+    app.add_option_function<double>(
+           "--odr", [&global](double hz) { global.odr = hz; },
+           "sampling frequency to calibrate at, Hz, one the device offers (default: the "
+           "fastest it offers)")
+        ->check(positive_finite_at_most(max_odr_hz, "Hz"));
+    app.add_option("--timeout", global.timeout_s, "seconds to wait for a still board or a face")
+        ->check(positive_finite_at_most(max_timeout_s, "seconds"))
+        ->capture_default_str();
 
     app.add_subcommand("list", "list the IIO accelerometers in the context");
     auto* flat = app.add_subcommand(
@@ -602,11 +719,22 @@ int run_cli(int argc, char** argv, const CancelToken& cancel) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
+        // CLI11 says "A subcommand is required" of a misspelt one, which hides the typo.
+        if (app.get_subcommands().empty() && !app.remaining().empty() &&
+            app.remaining().front().rfind('-', 0) != 0) {
+            std::vector<std::string> names;
+            for (const CLI::App* sub : app.get_subcommands({})) {
+                names.push_back(sub->get_name());
+            }
+            std::cerr << fmt::format("iio-accel-cal: unknown command \"{}\"; the commands are {}\n",
+                                     app.remaining().front(), fmt::join(names, " "));
+            return exit_usage;
+        }
         const int rc = app.exit(e);
         return rc == 0 ? exit_pass : exit_usage;
     }
     const std::string name = app.get_subcommands().front()->get_name();
-    Command command(global, cancel);
+    Command command(global, command_text(name, options), cancel);
     return command.run(name, options);
 }
 

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -51,7 +52,25 @@ struct CalibrationRecord {
     bool pass = false;
 };
 
-nlohmann::json to_json(const CalibrationRecord& record);
+// The shape of every JSON document the tool prints or logs; a reader checks it before it
+// trusts a key. 1 (unnumbered) had the device as a bare store key in register and error
+// records and no command; 2 gives every document the keys of RecordHeader.
+inline constexpr int record_schema_version = 2;
+
+// What every document starts with, whatever its kind, so that one parser finds the board,
+// the run and the tool in a calibration, a register write and an error alike.
+struct RecordHeader {
+    std::string command;  // the subcommand as it ran, e.g. "six --face +X --method mean4"
+    DeviceInfo device;    // every field empty when the run failed before opening a device
+    std::string serial;
+    std::string tool_version;
+    std::string timestamp;
+};
+
+nlohmann::json to_json(const DeviceInfo& device);
+nlohmann::json to_json(const RecordHeader& header);
+// The record's own serial, version, time and device make its header, with `command`.
+nlohmann::json to_json(const CalibrationRecord& record, std::string_view command);
 std::string render_table(const CalibrationRecord& record);
 
 }  // namespace accelcal
