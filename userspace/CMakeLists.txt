@@ -62,8 +62,12 @@ target_compile_definitions(iio-accel-cal PRIVATE
   IIO_ACCEL_CAL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(iio-accel-cal PRIVATE accelcal_app accelcal_iio CLI11::CLI11)
 
+# Bad command lines against the built program: needs neither Catch2 nor an accelerometer.
+enable_testing()
+add_test(NAME cli-input
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_input.sh $<TARGET_FILE:iio-accel-cal>)
+
 if(ACCELCAL_UNIT_TESTS)
-  enable_testing()
   include(Catch)
   add_executable(unit-tests
     tests/test_conversions.cpp
