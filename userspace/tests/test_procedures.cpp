@@ -271,6 +271,17 @@ TEST_CASE("an offset beyond the register is refused with axis and value", "[proc
     CHECK(bench.device.calibbias_history.empty());
 }
 
+TEST_CASE("a still board whose offsets put |g| at 0.87 or 1.2 g calibrates flat",
+          "[procedures][flat][offsets]") {
+    const Vec3 bias = GENERATE(Vec3{0.05, -0.05, -0.135}, Vec3{0.195, 0.195, 0.17});
+    Bench bench(14, 27);
+    bench.device.physics.bias_g = bias;
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK(record->pass);
+    CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+}
+
 TEST_CASE("failed limits leave the as-found calibbias and save nothing", "[procedures][limits]") {
     Bench bench(14, 15);
     bench.device.physics.bias_g = {0.05, 0.02, -0.03};
@@ -396,6 +407,28 @@ TEST_CASE("six-position fixture mode passes a typical part with gain and cross-a
     CHECK(record->pass);
     CHECK(bench.persisted == 1);
     CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+}
+
+TEST_CASE("six-position calibrates a still board whose offsets put |g| at 0.87 or 1.2 g",
+          "[procedures][six][offsets]") {
+    const Vec3 bias = GENERATE(Vec3{0.05, -0.05, -0.135}, Vec3{0.195, 0.195, 0.17});
+    SECTION("fixture mode") {
+        Bench bench(14, 28);
+        bench.device.physics.bias_g = bias;
+        const std::optional<CalibrationRecord> record = run_fixture_faces(bench);
+        REQUIRE(record.has_value());
+        CHECK(record->pass);
+        CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+    }
+    SECTION("operator mode") {
+        Bench bench(14, 29);
+        bench.device.physics.bias_g = bias;
+        rotate_through_faces(bench.device, 3000);
+        auto record = run_six_operator(bench.env(), bench.options, bench.persist);
+        REQUIRE(record.ok());
+        CHECK(record->pass);
+        CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+    }
 }
 
 TEST_CASE("fixture mode refuses the wrong face and keeps the state", "[procedures][six]") {

@@ -3,6 +3,7 @@
 
 #include <catch2/catch_approx.hpp>
 #include <catch2/catch_test_macros.hpp>
+#include <catch2/generators/catch_generators.hpp>
 
 #include "accelcal/stats.hpp"
 #include "accelcal/stillness.hpp"
@@ -111,13 +112,24 @@ TEST_CASE("a slow sway is caught though each window looks quiet", "[stillness]")
 
 TEST_CASE("a vibrating board is refused by its noise", "[stillness]") {
     std::mt19937 rng(11);
-    SECTION("noise above the ceiling") {
+    SECTION("a vibration over the limit") {
         StillnessJudge judge(config_for(1.0 / 1024));
+        // 30 mg at 2 cycles per window: successive samples move together.
         for (int k = 0; k < 5; ++k) {
-            auto verdict = judge.add_window(window(rng, {0.0, 0.0, 1.0}, 0.03, 64, 1.0 / 1024));
+            auto verdict =
+                judge.add_window(window(rng, {0.0, 0.0, 1.0}, 0.001, 64, 1.0 / 1024, 0.03, 2.0));
             CHECK_FALSE(verdict.still);
             CHECK(verdict.reason.find("vibrating") != std::string::npos);
         }
+    }
+    SECTION("white noise over the limit is a still, noisy part") {
+        // The procedure fails it on its noise limit, as a measured defect.
+        StillnessJudge judge(config_for(1.0 / 1024));
+        StillnessVerdict verdict;
+        for (int k = 0; k < 3; ++k) {
+            verdict = judge.add_window(window(rng, {0.0, 0.0, 1.0}, 0.03, 64, 1.0 / 1024));
+        }
+        CHECK(verdict.still);
     }
     SECTION("noise grown well above the measured floor") {
         StillnessJudge judge(config_for(1.0 / 4096));
@@ -131,12 +143,27 @@ TEST_CASE("a vibrating board is refused by its noise", "[stillness]") {
     }
 }
 
-TEST_CASE("free fall or a shove is not still", "[stillness]") {
+TEST_CASE("|g| alone is not motion: a still board with large offsets is still", "[stillness]") {
     std::mt19937 rng(12);
+    // Offsets inside the register's reach: |g| 0.87 g and 1.20 g.
+    const Vec3 pose = GENERATE(Vec3{0.05, -0.05, -0.135 + 1.0}, Vec3{0.2, 0.24, 0.16 + 1.0});
+    StillnessJudge judge(config_for(1.0 / 4096));
+    StillnessVerdict verdict;
+    for (int k = 0; k < 3; ++k) {
+        verdict = judge.add_window(window(rng, pose, 0.001, 64, 1.0 / 4096));
+    }
+    CHECK(verdict.still);
+}
+
+TEST_CASE("a shove is not still", "[stillness]") {
+    std::mt19937 rng(13);
     StillnessJudge judge(config_for(1.0 / 1024));
+    for (int k = 0; k < 2; ++k) {
+        (void)judge.add_window(window(rng, {0.0, 0.0, 1.0}, 0.001, 64, 1.0 / 1024));
+    }
     auto verdict = judge.add_window(window(rng, {0.0, 0.0, 0.6}, 0.001, 64, 1.0 / 1024));
     CHECK_FALSE(verdict.still);
-    CHECK(verdict.reason.find("accelerating") != std::string::npos);
+    CHECK(verdict.reason.find("moving") != std::string::npos);
 }
 
 TEST_CASE("face detection from the gravity vector", "[face]") {
@@ -146,10 +173,36 @@ TEST_CASE("face detection from the gravity vector", "[face]") {
     CHECK(detect_face({0.02, -1.01, 0.0}) == Face{Axis::y, -1});
     // 45 degrees between two faces: neither.
     CHECK_FALSE(detect_face({0.7071, 0.0, 0.7071}).has_value());
-    // 15 degrees is within the default 20 degree tolerance, 25 is not.
+    // 15 degrees is within the default 20 degree tolerance; 40 is beyond it and any offset
+    // the register can hold (sin 40 = 643 mg against 342 + 250 mg).
     CHECK(detect_face({std::sin(0.2618), 0.0, std::cos(0.2618)}) == Face{Axis::z, +1});
-    CHECK_FALSE(detect_face({std::sin(0.4363), 0.0, std::cos(0.4363)}).has_value());
-    // Not 1 g: falling or shaken.
+    CHECK_FALSE(detect_face({std::sin(0.6981), 0.0, std::cos(0.6981)}).has_value());
+    // Not a face: falling, or less gravity than any offset in reach explains.
     CHECK_FALSE(detect_face({0.0, 0.0, 0.5}).has_value());
+    CHECK_FALSE(detect_face({0.02, 0.01, 0.05}).has_value());
     CHECK(tilt_from_face_deg({0.0, 0.0, 1.0}, Face{Axis::z, -1}) == Catch::Approx(180.0));
+}
+
+TEST_CASE("a level board is on its face with offsets out to the register's reach", "[face]") {
+    // 250 mg on every axis, with or against gravity: 25 degrees off the face by angle.
+    for (const Face& face : all_faces) {
+        for (double up : {-0.25, 0.25}) {
+            for (double side : {-0.25, 0.25}) {
+                Vec3 reading{side, -side, side};
+                reading[index(face.axis)] = face.sign * (1.0 + up);
+                CHECK(detect_face(reading) == face);
+            }
+        }
+    }
+    // The same offsets and a 20 degree lean.
+    CHECK(detect_face({0.25 + 0.34, 0.25, 0.94 - 0.24}) == Face{Axis::z, +1});
+    CHECK(dominant_face({0.3, -0.1, -0.4}) == Face{Axis::z, -1});
+    CHECK_FALSE(dominant_face({0.0, 0.0, 0.0}).has_value());
+}
+
+TEST_CASE("the face tolerance leaves no reading on two faces", "[face]") {
+    const FaceDetectConfig config;
+    const double tilt = config.max_tilt_deg * 3.14159265358979 / 180.0;
+    CHECK(std::sin(tilt) + config.offset_reach_g < std::cos(tilt) - config.offset_reach_g);
+    CHECK(config.offset_reach_g == Catch::Approx(0.25));
 }

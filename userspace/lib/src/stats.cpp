@@ -6,6 +6,13 @@
 namespace accelcal {
 
 void SampleStats::add(const Vec3& sample) {
+    if (count_ > 0) {
+        for (std::size_t i = 0; i < 3; ++i) {
+            sum_step_squares_[i] += (sample[i] - last_[i]) * (sample[i] - last_[i]);
+        }
+        ++steps_;
+    }
+    last_ = sample;
     ++count_;
     for (std::size_t i = 0; i < 3; ++i) {
         const double delta = sample[i] - mean_[i];
@@ -27,6 +34,11 @@ void SampleStats::merge(const SampleStats& other) {
         sum_squares_[i] += other.sum_squares_[i] + delta * delta * n_a * n_b / n;
     }
     count_ += other.count_;
+    for (std::size_t i = 0; i < 3; ++i) {
+        sum_step_squares_[i] += other.sum_step_squares_[i];
+    }
+    steps_ += other.steps_;
+    last_ = other.last_;
 }
 
 Vec3 SampleStats::stddev() const {
@@ -36,6 +48,20 @@ Vec3 SampleStats::stddev() const {
     Vec3 out{};
     for (std::size_t i = 0; i < 3; ++i) {
         out[i] = std::sqrt(sum_squares_[i] / static_cast<double>(count_ - 1));
+    }
+    return out;
+}
+
+Vec3 SampleStats::successive_ratio() const {
+    Vec3 out{2.0, 2.0, 2.0};
+    if (steps_ == 0 || count_ < 2) {
+        return out;
+    }
+    for (std::size_t i = 0; i < 3; ++i) {
+        const double variance = sum_squares_[i] / static_cast<double>(count_ - 1);
+        if (variance > 0.0) {
+            out[i] = sum_step_squares_[i] / static_cast<double>(steps_) / variance;
+        }
     }
     return out;
 }

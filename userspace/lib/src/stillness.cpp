@@ -8,14 +8,6 @@
 
 namespace accelcal {
 
-namespace {
-
-double max_of(const Vec3& v) {
-    return std::max({v[0], v[1], v[2]});
-}
-
-}  // namespace
-
 void StillnessJudge::reset() {
     recent_.clear();
 }
@@ -38,15 +30,18 @@ StillnessVerdict StillnessJudge::judge_against(const WindowStats& older,
 }
 
 StillnessVerdict StillnessJudge::add_window(const WindowStats& window) {
-    const double noise = max_of(window.stddev);
-    const double gravity = norm(window.mean);
-    if (std::fabs(gravity - 1.0) > config_.gravity_tolerance_g) {
-        recent_.clear();
-        return {false, fmt::format("accelerating: |g| = {:.3f} g", gravity)};
+    std::size_t noisiest = 0;
+    for (std::size_t i = 1; i < 3; ++i) {
+        if (window.stddev[i] > window.stddev[noisiest]) {
+            noisiest = i;
+        }
     }
-    if (noise > config_.max_noise_g) {
+    const double noise = window.stddev[noisiest];
+    if (noise > config_.max_noise_g &&
+        window.successive_ratio[noisiest] < config_.white_ratio_min) {
         recent_.clear();
-        return {false, fmt::format("vibrating: noise {:.2f} mg over the limit {:.2f} mg",
+        return {false, fmt::format("vibrating: noise {:.2f} mg over the limit {:.2f} mg, moving "
+                                   "together from sample to sample",
                                    noise * 1e3, config_.max_noise_g * 1e3)};
     }
     if (!noise_floor_ || noise < *noise_floor_) {
@@ -89,16 +84,33 @@ double tilt_from_face_deg(const Vec3& mean_g, const Face& face) {
     return std::acos(cosine) * 180.0 / std::numbers::pi;
 }
 
-std::optional<Face> detect_face(const Vec3& mean_g, const FaceDetectConfig& config) {
-    if (std::fabs(norm(mean_g) - 1.0) > config.gravity_tolerance_g) {
-        return std::nullopt;
-    }
-    for (const Face& face : all_faces) {
-        if (tilt_from_face_deg(mean_g, face) <= config.max_tilt_deg) {
-            return face;
+std::optional<Face> dominant_face(const Vec3& mean_g) {
+    std::size_t up = 0;
+    for (std::size_t i = 1; i < 3; ++i) {
+        if (std::fabs(mean_g[i]) > std::fabs(mean_g[up])) {
+            up = i;
         }
     }
-    return std::nullopt;
+    if (mean_g[up] == 0.0) {
+        return std::nullopt;
+    }
+    return Face{static_cast<Axis>(up), mean_g[up] > 0 ? +1 : -1};
+}
+
+std::optional<Face> detect_face(const Vec3& mean_g, const FaceDetectConfig& config) {
+    const double tilt = config.max_tilt_deg * std::numbers::pi / 180.0;
+    const double min_vertical = std::cos(tilt) - config.offset_reach_g;
+    const double max_horizontal = std::sin(tilt) + config.offset_reach_g;
+    const std::optional<Face> face = dominant_face(mean_g);
+    if (!face || face->sign * mean_g[index(face->axis)] < min_vertical) {
+        return std::nullopt;
+    }
+    for (Axis axis : all_axes) {
+        if (axis != face->axis && std::fabs(mean_g[index(axis)]) > max_horizontal) {
+            return std::nullopt;
+        }
+    }
+    return face;
 }
 
 }  // namespace accelcal

@@ -335,23 +335,19 @@ Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const Procedure
         return session.fail(pose.error());
     }
     Face face = options.face;
+    // The axis nearest vertical is the face up, however large the offsets: a pose that needs
+    // more than the register holds is refused further on, with the axis and the value.
+    const std::optional<Face> up = dominant_face(pose->mean_g);
     if (kind == FlatKind::flat) {
-        if (!pose->face || *pose->face != face) {
+        if (!up || *up != face) {
             return session.fail(
                 make_error(ErrorKind::procedure,
                            fmt::format("wrong face: {} is up, expected {}",
-                                       pose->face ? pose->face->name() : std::string("no face"),
-                                       face.name())));
+                                       up ? up->name() : std::string("no face"), face.name())));
         }
     } else {
         // The axis nearest vertical keeps its 1 g; everything else the pose shows is offset.
-        std::size_t up = 0;
-        for (std::size_t i = 1; i < 3; ++i) {
-            if (std::fabs(pose->mean_g[i]) > std::fabs(pose->mean_g[up])) {
-                up = i;
-            }
-        }
-        face = Face{static_cast<Axis>(up), pose->mean_g[up] >= 0 ? +1 : -1};
+        face = up.value_or(Face{Axis::z, +1});
         session.notes().push_back(fmt::format("zero pose is {:.1f} degrees from {}",
                                               tilt_from_face_deg(pose->mean_g, face), face.name()));
     }

@@ -11,6 +11,9 @@ struct WindowStats {
     Vec3 mean{};
     Vec3 stddev{};
     std::size_t count = 0;
+    // Mean squared step between successive samples over the variance (von Neumann's ratio):
+    // about 2 for white noise, well under 1 for a vibration slower than a few samples.
+    Vec3 successive_ratio{2.0, 2.0, 2.0};
 };
 
 class SampleStats {
@@ -22,12 +25,17 @@ class SampleStats {
     Vec3 mean() const { return mean_; }
     Vec3 stddev() const;
     double max_stddev() const;
-    WindowStats window() const { return {mean(), stddev(), count_}; }
+    Vec3 successive_ratio() const;
+    WindowStats window() const { return {mean(), stddev(), count_, successive_ratio()}; }
 
   private:
     std::size_t count_ = 0;
     Vec3 mean_{};
     Vec3 sum_squares_{};
+    // Steps between successive samples; a merge does not add the step across the seam.
+    Vec3 last_{};
+    Vec3 sum_step_squares_{};
+    std::size_t steps_ = 0;
 };
 
 // Samples needed so that noise `sigma_g` contributes at most `target_g` at `sigmas` sigma to the

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "accelcal/conversions.hpp"
 #include "accelcal/stats.hpp"
 #include "accelcal/vec3.hpp"
 
@@ -20,10 +21,16 @@ struct StillnessConfig {
     std::size_t windows = 3;
     // A window noisier than this many times the quietest window seen is motion, not noise.
     double noise_growth = 3.0;
-    // Absolute ceiling on the per-sample noise (the limits' noise figure).
+    // The limits' noise figure. Noise over it is motion only when it is not white: a part
+    // this noisy is still, and fails its noise limit as a measured defect.
     double max_noise_g = 0.010;
-    // |g| must be 1 g within this, or the board is accelerating.
-    double gravity_tolerance_g = 0.1;
+    // Under this von Neumann ratio (2 for white noise) successive samples move together:
+    // a vibration. Four standard errors of the ratio below 2 at 64 samples.
+    double white_ratio_min = 1.0;
+    // No |g| test: a still board's offsets, its as-found registers included, may reach
+    // 2 x 250 mg per axis, |g| 0.13 to 1.87 g, which no bound can tell from free fall, and a
+    // still board past the register's reach is to be refused with its axis, not waited for.
+    // A shove shows as noise over the floor, a push or a turn as window means that differ.
 };
 
 struct StillnessVerdict {
@@ -49,12 +56,20 @@ class StillnessJudge {
 };
 
 struct FaceDetectConfig {
+    // How far the board may lean off the face, on top of its offsets.
     double max_tilt_deg = 20.0;
-    double gravity_tolerance_g = 0.15;
+    // The offset any axis may carry: the register's reach, 128/512 g. A level board with
+    // that offset on every axis reads its face 25 degrees off, so no angle test can allow
+    // the offsets; the test is per axis, as the offsets are.
+    double offset_reach_g = -off_register_min / off_lsb_per_g;
 };
 
-// The face whose axis is within max_tilt_deg of the gravity vector, if any.
+// The face up when the vertical axis reads at least cos(tilt) - reach and each other axis
+// at most sin(tilt) + reach: 0.69 g and 0.59 g by default, which no reading meets for two
+// faces at once. None between faces, in free fall, or past the reach and the tilt.
 std::optional<Face> detect_face(const Vec3& mean_g, const FaceDetectConfig& config = {});
+// The face whose axis reads the most gravity, however far off; none for a zero reading.
+std::optional<Face> dominant_face(const Vec3& mean_g);
 double tilt_from_face_deg(const Vec3& mean_g, const Face& face);
 
 }  // namespace accelcal
