@@ -503,3 +503,53 @@ TEST_CASE("LNOISE is used while measuring and put back after", "[procedures][set
     CHECK_FALSE(*bench.device.low_noise());
     CHECK(*bench.device.scale() == (*bench.device.scale_available())[2]);
 }
+
+namespace {
+
+// Keeps the waiting messages the operator is shown.
+class RecordingFeedback : public Feedback {
+  public:
+    std::vector<std::string> statuses;
+    void prompt(std::string_view) override {}
+    void status(std::string_view message) override {
+        if (message.starts_with("waiting for")) {
+            statuses.emplace_back(message);
+        }
+    }
+    void progress(std::string_view, std::size_t, std::size_t) override {}
+};
+
+}  // namespace
+
+TEST_CASE("waiting messages name the wait and the time left, at most twice a second",
+          "[procedures][feedback]") {
+    using namespace std::chrono_literals;
+    Bench bench(14, 30);
+    RecordingFeedback feedback;
+    // The clock runs on the samples fed, at the 800 Hz the procedure picks: 1.25 ms each.
+    std::size_t taken = 0;
+    const ProcedureEnv env{bench.device, feedback, bench.cancel, [&taken] {
+                               return std::chrono::steady_clock::time_point{} + taken * 1250us;
+                           }};
+    // Turning slowly the whole time: every 64-sample window reads a new angle.
+    bench.device.on_sample = [&taken](std::size_t n, FakeDevice::Physics& p) {
+        taken = n;
+        const double a = 0.0002 * static_cast<double>(n);
+        p.gravity_g = {std::sin(a), 0.0, std::cos(a)};
+    };
+    bench.options.timeout = 10s;
+    auto record = run_flat(env, bench.options, bench.persist);
+    REQUIRE_FALSE(record.ok());
+    CHECK(record.error().message.find(
+              "timed out after 10 s waiting for the board to be still: moving") !=
+          std::string::npos);
+    // 125 windows, each with other numbers in its reason.
+    CHECK(bench.device.samples_taken() >= 8000);
+    REQUIRE(feedback.statuses.size() >= 2);
+    CHECK(feedback.statuses.size() <= 21);
+    CHECK(feedback.statuses.front().find("waiting for the board to be still (10 s left)") == 0);
+    for (const std::string& status : feedback.statuses) {
+        CHECK(status.find(" s left): ") != std::string::npos);
+    }
+    CHECK(feedback.statuses.back().find("(5 s left): moving") != std::string::npos);
+}

@@ -60,7 +60,8 @@ class Session {
                                options_.limits.max_noise_mg * 1e-3,
                                options_.timeout,
                                window_samples_,
-                               samples_taken_.get()};
+                               samples_taken_.get(),
+                               env_.clock};
     }
     int counts_per_g() const { return counts_per_g_; }
     const Triple& as_found() const { return calibbias_.as_found(); }

@@ -13,6 +13,7 @@
 #include "accelcal/record.hpp"
 #include "accelcal/store_format.hpp"
 #include "app/cancel.hpp"
+#include "app/clock.hpp"
 #include "app/feedback.hpp"
 #include "device/device.hpp"
 
@@ -40,6 +41,7 @@ struct ProcedureEnv {
     AccelDevice& device;
     Feedback& feedback;
     const CancelToken& cancel;
+    Clock clock = wall_clock;
 };
 
 // Called with the finished, passing record before the new calibbias is committed; an error

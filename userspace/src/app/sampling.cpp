@@ -1,6 +1,9 @@
 #include "app/sampling.hpp"
 
+#include <algorithm>
 #include <deque>
+#include <optional>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -13,6 +16,40 @@ Vec3 to_g(const Triple& counts, int counts_per_g) {
             static_cast<double>(counts[1]) / counts_per_g,
             static_cast<double>(counts[2]) / counts_per_g};
 }
+
+// Shows what the wait is for: a new kind of reason at most twice a second, the same one
+// again every few seconds so the time left stays current. The numbers in a reason change
+// with every window (a dozen a second at 800 Hz) and are not news by themselves.
+class WaitMessages {
+  public:
+    static constexpr std::chrono::milliseconds min_interval{500};
+    static constexpr std::chrono::milliseconds repeat_interval{5000};
+
+    WaitMessages(Feedback& feedback, std::chrono::steady_clock::time_point deadline)
+        : feedback_(feedback), deadline_(deadline) {}
+
+    void show(std::string_view waiting_for, const std::string& reason,
+              std::chrono::steady_clock::time_point now) {
+        const std::string kind = reason.substr(0, reason.find(':'));
+        if (last_shown_) {
+            const auto since = now - *last_shown_;
+            if (since < min_interval || (kind == last_kind_ && since < repeat_interval)) {
+                return;
+            }
+        }
+        const auto left = std::chrono::ceil<std::chrono::seconds>(deadline_ - now);
+        feedback_.status(fmt::format("waiting for {} ({} s left): {}", waiting_for,
+                                     std::max<long long>(0, left.count()), reason));
+        last_shown_ = now;
+        last_kind_ = kind;
+    }
+
+  private:
+    Feedback& feedback_;
+    std::chrono::steady_clock::time_point deadline_;
+    std::optional<std::chrono::steady_clock::time_point> last_shown_;
+    std::string last_kind_;
+};
 
 StillnessConfig stillness_config(const SamplingContext& ctx) {
     StillnessConfig config;
@@ -33,12 +70,12 @@ Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::
     SampleStats window;
     StillnessJudge judge(stillness_config(ctx));
     std::optional<std::string> moved;
-    const auto deadline = std::chrono::steady_clock::now() + ctx.timeout;
+    const auto deadline = ctx.clock() + ctx.timeout;
     auto sink = [&](const Triple& counts) -> Result<void> {
         if (ctx.cancel.cancelled()) {
             return make_error(ErrorKind::procedure, "interrupted");
         }
-        if (std::chrono::steady_clock::now() > deadline) {
+        if (ctx.clock() > deadline) {
             return make_error(ErrorKind::procedure, fmt::format("timed out while {}", what));
         }
         const Vec3 g = to_g(counts, ctx.counts_per_g);
@@ -72,17 +109,19 @@ Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::
 Result<StillPose> wait_until_still(const SamplingContext& ctx, const PoseFilter& accept) {
     const StillnessConfig config = stillness_config(ctx);
     StillnessJudge judge(config);
-    const auto deadline = std::chrono::steady_clock::now() + ctx.timeout;
+    const auto deadline = ctx.clock() + ctx.timeout;
+    WaitMessages messages(ctx.feedback, deadline);
     std::string last_reason;
+    std::string_view waiting_for;
     std::deque<SampleStats> recent;
     while (true) {
         if (ctx.cancel.cancelled()) {
             return make_error(ErrorKind::procedure, "interrupted");
         }
-        if (std::chrono::steady_clock::now() > deadline) {
+        if (ctx.clock() > deadline) {
             return make_error(ErrorKind::procedure,
-                              fmt::format("timed out after {} s waiting for the board: {}",
-                                          ctx.timeout.count() / 1000, last_reason));
+                              fmt::format("timed out after {} s waiting for {}: {}",
+                                          ctx.timeout.count() / 1000, waiting_for, last_reason));
         }
         SampleStats window;
         auto sink = [&](const Triple& counts) -> Result<void> {
@@ -105,7 +144,9 @@ Result<StillPose> wait_until_still(const SamplingContext& ctx, const PoseFilter&
             recent.pop_front();
         }
         std::string reason = verdict.reason;
+        waiting_for = "the board to be still";
         if (verdict.still) {
+            waiting_for = "the board";
             StillPose pose;
             pose.mean_g = window.mean();
             pose.noise_g = judge.noise_floor_g().value_or(window.max_stddev());
@@ -118,10 +159,8 @@ Result<StillPose> wait_until_still(const SamplingContext& ctx, const PoseFilter&
                 return pose;
             }
         }
-        if (reason != last_reason) {
-            ctx.feedback.status(fmt::format("waiting for the board: {}", reason));
-            last_reason = reason;
-        }
+        messages.show(waiting_for, reason, ctx.clock());
+        last_reason = reason;
     }
 }
 

@@ -7,6 +7,7 @@
 #include "accelcal/stats.hpp"
 #include "accelcal/stillness.hpp"
 #include "app/cancel.hpp"
+#include "app/clock.hpp"
 #include "app/feedback.hpp"
 #include "device/device.hpp"
 
@@ -22,6 +23,7 @@ struct SamplingContext {
     std::size_t window_samples;
     // Counts every sample taken, for the device time a procedure costs.
     std::size_t* samples_taken = nullptr;
+    Clock clock = wall_clock;
 };
 
 // Averages until `count` samples are in, counting those `already` holds; fails if the board
@@ -37,7 +39,8 @@ struct StillPose {
     SampleStats settled;
 };
 
-// Waits until the board is still and `accept` says yes to its pose; shows what it waits for.
+// Waits until the board is still and `accept` says yes to its pose; shows what it waits for
+// and the time left, at most twice a second.
 // `accept` returns an empty string to accept, or what it is waiting for instead.
 using PoseFilter = std::function<std::string(const StillPose&)>;
 Result<StillPose> wait_until_still(const SamplingContext& ctx, const PoseFilter& accept);
