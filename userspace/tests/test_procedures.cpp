@@ -261,14 +261,55 @@ TEST_CASE("flat refuses the wrong face", "[procedures][flat]") {
     CHECK(bench.device.calibbias_history.empty());
 }
 
-TEST_CASE("an offset beyond the register is refused with axis and value", "[procedures][range]") {
+TEST_CASE("an offset beyond the register is a measured FAIL, refused quickly with axis and value",
+          "[procedures][range]") {
     Bench bench(12, 14);
     bench.device.physics.bias_g = {0.01, 0.3, 0.0};
+    REQUIRE(bench.device.set_calibbias(Axis::x, 5).ok());
+    bench.device.calibbias_history.clear();
     auto record = run_flat(bench.env(), bench.options, bench.persist);
-    REQUIRE_FALSE(record.ok());
-    CHECK(record.error().kind == ErrorKind::range);
-    CHECK(record.error().message.find("axis Y needs an offset of -30") != std::string::npos);
+    REQUIRE(record.ok());
+    CHECK_FALSE(record->pass);
+    CHECK(record->failure.find("axis Y needs an offset of -30") != std::string::npos);
+    const auto reach =
+        std::find_if(record->checks.begin(), record->checks.end(),
+                     [](const LimitCheck& c) { return c.name == "register_reach_mg"; });
+    REQUIRE(reach != record->checks.end());
+    CHECK_FALSE(reach->pass);
+    CHECK(reach->value == Catch::Approx(300.0).margin(2.0));
+    CHECK(reach->limit == Catch::Approx(250.98).margin(0.01));
+    // The still windows and one short average, not a wait for the timeout.
+    CHECK(bench.device.samples_taken() < 1000);
     CHECK(bench.device.calibbias_history.empty());
+    CHECK(*bench.device.calibbias() == Triple{5, 0, 0});
+    CHECK(bench.persisted == 0);
+}
+
+TEST_CASE("flat on a steep lean fails measured and asks whether the board is level",
+          "[procedures][range]") {
+    Bench bench(14, 31);
+    const double lean = 40.0 * 3.14159265358979 / 180.0;
+    bench.device.physics.gravity_g = {std::sin(lean), 0.0, std::cos(lean)};
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK_FALSE(record->pass);
+    CHECK(record->failure.find("axis X needs an offset of -642.") != std::string::npos);
+    CHECK(record->failure.find("is the board level with +Z up?") != std::string::npos);
+    CHECK(bench.device.calibbias_history.empty());
+}
+
+TEST_CASE("a still part noisier than its limit is a measured FAIL, not a timeout",
+          "[procedures][noise]") {
+    Bench bench(14, 26);
+    // White noise, 15 mg per sample at the fake's LNOISE: the part's own, not a vibration.
+    bench.device.physics.noise_g = 0.015 * 126.0 / 99.0;
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK_FALSE(record->pass);
+    CHECK(record->failure.find("too noisy") != std::string::npos);
+    CHECK(bench.device.samples_taken() < 2000);
+    CHECK(bench.device.calibbias_history.empty());
+    CHECK(bench.persisted == 0);
 }
 
 TEST_CASE("a still board whose offsets put |g| at 0.87 or 1.2 g calibrates flat",
@@ -429,6 +470,18 @@ TEST_CASE("six-position calibrates a still board whose offsets put |g| at 0.87 o
         CHECK(record->pass);
         CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
     }
+}
+
+TEST_CASE("six-position with an offset beyond the register fails measured, writing nothing",
+          "[procedures][range][six]") {
+    Bench bench(14, 25);
+    bench.device.physics.bias_g = {0.02, -0.27, 0.01};
+    const std::optional<CalibrationRecord> record = run_fixture_faces(bench);
+    REQUIRE(record.has_value());
+    CHECK_FALSE(record->pass);
+    CHECK(record->failure.find("axis Y needs an offset of +27") != std::string::npos);
+    CHECK(bench.device.calibbias_history.empty());
+    CHECK(bench.persisted == 0);
 }
 
 TEST_CASE("fixture mode refuses the wrong face and keeps the state", "[procedures][six]") {

@@ -4,6 +4,7 @@
 #include <catch2/catch_test_macros.hpp>
 
 #include "accelcal/conversions.hpp"
+#include "accelcal/limits.hpp"
 #include "accelcal/solvers.hpp"
 
 using namespace accelcal;
@@ -65,6 +66,25 @@ TEST_CASE("registers are taken out of a reading", "[solvers]") {
     CHECK(part[0] == Approx(0.01 - 5.0 / 512));
     CHECK(part[1] == Approx(3.0 / 512));
     CHECK(part[2] == Approx(1.0));
+}
+
+TEST_CASE("the register's reach as a check, on the rounding's edges", "[solvers][range]") {
+    // Registers at +10 LSB and an offset of +300 mg on Y: the total must be -143.6 LSB.
+    const Vec3 correction = correction_nulling({0.0, 0.3, 0.0}, {0, 10, 0});
+    CHECK(correction[1] * off_lsb_per_g == Catch::Approx(-143.6));
+    CHECK(correction[0] == 0.0);
+    const LimitCheck beyond = register_reach_check(correction);
+    CHECK(beyond.name == "register_reach_mg");
+    CHECK_FALSE(beyond.pass);
+    CHECK(beyond.value == Catch::Approx(280.47).margin(0.01));
+    CHECK(beyond.limit == Catch::Approx(250.98).margin(0.01));
+    // +127.4 LSB rounds to 127 and fits; +127.5 rounds to 128 and does not.
+    CHECK(register_reach_check({0.0, 0.0, 127.4 / off_lsb_per_g}).pass);
+    const LimitCheck edge = register_reach_check({0.0, 0.0, 127.5 / off_lsb_per_g});
+    CHECK_FALSE(edge.pass);
+    CHECK(edge.limit == Catch::Approx(249.02).margin(0.01));
+    // The worst axis is the one furthest past its own end.
+    CHECK(register_reach_check({-0.2495, 0.2485, 0.0}).limit == Catch::Approx(249.02).margin(0.01));
 }
 
 TEST_CASE("six-position: mean of the four 0 g faces and the midpoint", "[solvers]") {

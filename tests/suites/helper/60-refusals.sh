@@ -1,6 +1,7 @@
-# Boards the helper must refuse, each with a clear message and no register written:
-# a vibrating board, a bias beyond the register, a zero pose beyond it, a wrong face,
-# a corrupt or foreign saved file, and a second run on a busy device.
+# Boards the helper must refuse, each with a clear message and no register written: a
+# board noisier than its limit and a bias beyond the register (the board's defects: FAIL
+# records, exit 1), a zero pose beyond the register (the pose's fault: exit 4), a wrong
+# face, a corrupt or foreign saved file, and a second run on a busy device.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/helper/common.inc
@@ -9,13 +10,16 @@ plan 23
 
 helper_drv_up 8451 seed=61 || exit 1
 
-# The helper never sees it still, so it runs into its timeout; 1.5 s is 18 of its
-# 64-sample windows at 800 Hz, beyond the 3 that settle its judge.
+# The model's vibration is mostly its jolt, uniform in +-40 mg per sample and axis: white,
+# 23 mg RMS, as a part's own noise would be, and over the 10 mg limit. The helper takes it
+# for a still part too noisy to calibrate: a measured FAIL (exit 1) from its still windows,
+# well inside the 1.5 s (18 of its 64-sample windows at 800 Hz). A vibration whose samples
+# move together never lets the board be still and times out (exit 4): the unit tests'.
 sim_set 0 vibration 40000 3000
 run_cal /tmp/r.log -d mma8451 --timeout 1.5 flat
-check_eq "vibrating board: exits 4" 4 $?
-check "vibrating board: the message says so" grep -Eq "vibrating|moving|not still" /tmp/r.log
-check_eq "vibrating board: no register written" 0 "$(off_writes 0)"
+check_eq "noisy board: a measured FAIL, exits 1" 1 $?
+check "noisy board: the failure says so" grep -q "failure: noise .* over the limit 10.00 mg" /tmp/r.log
+check_eq "noisy board: no register written" 0 "$(off_writes 0)"
 sim_set 0 vibration 0 0
 
 # The next three runs are each judged on one measured offset (printed, or the OFF_Y it
@@ -26,7 +30,7 @@ sim_set 0 vibration 0 0
 SAMPLES=256
 sim_set 0 bias_ug 12000 -300000 4000
 run_cal /tmp/r.log -d mma8451 --samples $SAMPLES flat
-check_eq "bias beyond the register: exits 4" 4 $?
+check_eq "bias beyond the register: a measured FAIL, exits 1" 1 $?
 check "bias beyond the register: axis and value" grep -Eq "axis Y needs an offset of \+(299|300)\.[0-9] mg" /tmp/r.log
 check_eq "bias beyond the register: no register written" 0 "$(off_writes 0)"
 sim_set 0 bias_ug 0 0 0

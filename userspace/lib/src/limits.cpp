@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "accelcal/conversions.hpp"
+
 namespace accelcal {
 
 Result<Limits> parse_limits(std::string_view json_text) {
@@ -64,6 +66,23 @@ std::vector<LimitCheck> check_limits(const Measurements& measured, const Limits&
                                     limits.max_sensitivity_error_pct));
     }
     return checks;
+}
+
+LimitCheck register_reach_check(const Vec3& correction_g) {
+    LimitCheck worst{"register_reach_mg", 0.0, 0.0, true};
+    double worst_share = -1.0;
+    for (Axis axis : all_axes) {
+        const double correction = correction_g[index(axis)];
+        const double end_lsb = correction < 0 ? -off_register_min : off_register_max;
+        const double edge_mg = off_lsb_to_mg(end_lsb + 0.5);
+        const double share = std::fabs(correction) * 1e3 / edge_mg;
+        if (share > worst_share) {
+            worst_share = share;
+            worst = LimitCheck{"register_reach_mg", std::fabs(correction) * 1e3, edge_mg,
+                               off_lsb_for_correction(axis, correction).ok()};
+        }
+    }
+    return worst;
 }
 
 bool all_pass(const std::vector<LimitCheck>& checks) {

@@ -87,12 +87,20 @@ nlohmann::json to_json(const CalibrationRecord& r) {
     doc["checks"] = checks;
     doc["notes"] = r.notes;
     doc["pass"] = r.pass;
+    doc["failure"] = r.failure;
     return doc;
 }
 
 std::string render_table(const CalibrationRecord& r) {
     std::string out;
     auto line = [&out](const std::string& text) { out += text + "\n"; };
+    // The failure, when there is one, and the result: the last lines of every table.
+    auto verdict = [&] {
+        if (!r.failure.empty()) {
+            line("failure: " + r.failure);
+        }
+        line(r.pass ? "result: PASS" : "result: FAIL");
+    };
     line(fmt::format("{} on {} ({}), {} counts/g, serial {}", r.procedure, r.device.name,
                      r.device.store_key, r.counts_per_g, r.serial.empty() ? "-" : r.serial));
     line(fmt::format("{:<24}{:>12}{:>12}{:>12}", "", "X", "Y", "Z"));
@@ -113,7 +121,7 @@ std::string render_table(const CalibrationRecord& r) {
         for (const std::string& note : r.notes) {
             line("note: " + note);
         }
-        line(r.pass ? "result: PASS" : "result: FAIL");
+        verdict();
         return out;
     }
     row_d("as-found offset counts", static_cast<double>(r.counts_per_g) * r.as_found_offset_g,
@@ -155,7 +163,7 @@ std::string render_table(const CalibrationRecord& r) {
         line(fmt::format("{:<24}{:>12.3f} <= {:<10.3f} {}", c.name, c.value, c.limit,
                          c.pass ? "pass" : "FAIL"));
     }
-    line(r.pass ? "result: PASS" : "result: FAIL");
+    verdict();
     return out;
 }
 

@@ -18,14 +18,16 @@ Vec3 remove_register_offset(const Vec3& measured_g, const Triple& off_lsb) {
     return out;
 }
 
-Result<Triple> registers_nulling(const Vec3& offset_g, const Triple& current_lsb) {
-    // Solve for the total register value so the range check and its message cover what the
-    // register would finally hold, not just the step.
-    Vec3 total_correction{};
+Vec3 correction_nulling(const Vec3& offset_g, const Triple& current_lsb) {
+    Vec3 total{};
     for (std::size_t i = 0; i < 3; ++i) {
-        total_correction[i] = current_lsb[i] / off_lsb_per_g - offset_g[i];
+        total[i] = current_lsb[i] / off_lsb_per_g - offset_g[i];
     }
-    return off_lsb_for_corrections(total_correction);
+    return total;
+}
+
+Result<Triple> registers_nulling(const Vec3& offset_g, const Triple& current_lsb) {
+    return off_lsb_for_corrections(correction_nulling(offset_g, current_lsb));
 }
 
 Vec3 flat_offset(const Vec3& mean_g, const Face& face) {

@@ -71,6 +71,11 @@ class Session {
         if (options_.samples) {
             return *options_.samples;
         }
+        // A part over its noise limit fails whatever the average says: no point in the
+        // minutes of samples its noise would ask for.
+        if (noise_g > options_.limits.max_noise_mg * 1e-3) {
+            return 2 * window_samples_;
+        }
         return samples_for_noise(noise_g, options_.noise_target_g, options_.noise_sigmas,
                                  2 * window_samples_, options_.max_samples);
     }
@@ -242,6 +247,17 @@ void note_quantisation(Session& session, double noise_g) {
     }
 }
 
+// The checks a record failed, with their values, as its failure.
+std::string failed_checks(const std::vector<LimitCheck>& checks) {
+    std::string out = "limits failed:";
+    for (const LimitCheck& c : checks) {
+        if (!c.pass) {
+            out += fmt::format(" {} {:.3f} over {:.3f}", c.name, c.value, c.limit);
+        }
+    }
+    return out;
+}
+
 // Judges a finished record against its checks: a pass is saved and kept, a
 // failure puts the as-found calibbias back and is reported, not raised.
 Result<CalibrationRecord> conclude(Session& session, const Persist& persist,
@@ -250,6 +266,9 @@ Result<CalibrationRecord> conclude(Session& session, const Persist& persist,
     record.notes = session.final_notes();
     record.device_time_s = session.device_time_s();
     if (!record.pass) {
+        if (record.failure.empty()) {
+            record.failure = failed_checks(record.checks);
+        }
         record.notes.push_back("limits failed: the as-found calibbias is restored");
         if (auto r = session.abandon(); !r) {
             return r.error();
@@ -318,6 +337,33 @@ Result<SampleStats> check_write(const WriteCheck& check, const Triple& registers
     return after;
 }
 
+// What a board must pass before anything is written, checked on what was measured: the
+// limits, and whether the registers can hold `correction_g` (unless `reach_is_defect` is
+// false). Noise over the limit reaches here only when it was white, the part's own (the
+// stillness judge refuses a vibration), so it is the part's defect as much as an offset
+// beyond the register is. Returns the reason for a defect, and fills `checks` either way.
+std::optional<std::string> defect_before_write(const Measurements& measured,
+                                               const Vec3& correction_g, bool reach_is_defect,
+                                               const Limits& limits,
+                                               std::vector<LimitCheck>& checks) {
+    checks = check_limits(measured, limits);
+    std::optional<std::string> defect;
+    if (reach_is_defect) {
+        checks.push_back(register_reach_check(correction_g));
+        if (auto fits = off_lsb_for_corrections(correction_g); !fits) {
+            defect = fits.error().message;
+        }
+    }
+    const double noise_g = max_abs(measured.noise_g);
+    if (!defect && noise_g > limits.max_noise_mg * 1e-3) {
+        defect = fmt::format(
+            "noise {:.2f} mg over the limit {:.2f} mg on a still board, white as a part's own "
+            "noise is: the part is too noisy to calibrate, unless the station shakes it",
+            noise_g * 1e3, limits.max_noise_mg);
+    }
+    return defect;
+}
+
 enum class FlatKind { flat, zero };
 
 Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const ProcedureOptions& options,
@@ -368,6 +414,24 @@ Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const Procedure
     record.noise_g = as_found->stddev();
     record.as_found_offset_g = flat_offset(as_found->mean(), face);
     record.part_offset_g = remove_register_offset(record.as_found_offset_g, session.as_found());
+    // A zero pose past the register is the pose's fault, not the board's: refused (exit 4),
+    // as the offset limit does not apply to it either.
+    if (auto defect =
+            defect_before_write(Measurements{kind == FlatKind::flat ? record.part_offset_g : Vec3{},
+                                             record.noise_g, std::nullopt, std::nullopt},
+                                correction_nulling(record.as_found_offset_g, session.as_found()),
+                                kind == FlatKind::flat, options.limits, record.checks)) {
+        record.failure = *defect;
+        if (!pose->face) {
+            // One pose cannot tell a lean from an offset; the operator can.
+            record.failure += fmt::format(
+                "; no offset the register holds and no lean under {:.0f} degrees reads like "
+                "this: is the board level with {} up?",
+                FaceDetectConfig{}.max_tilt_deg, face.name());
+        }
+        return conclude(session, persist, std::move(record));
+    }
+    record.checks.clear();
 
     auto target = registers_nulling(record.as_found_offset_g, session.as_found());
     if (!target) {
@@ -393,7 +457,13 @@ Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const Procedure
         }
         auto better = registers_nulling(residual, *target);
         if (!better) {
-            return session.fail(better.error());
+            // A part at the register's very end: its defect as much as a larger offset.
+            record.checks = check_limits(
+                Measurements{record.part_offset_g, record.noise_g, residual, std::nullopt},
+                options.limits);
+            record.checks.push_back(register_reach_check(correction_nulling(residual, *target)));
+            record.failure = better.error().message;
+            return conclude(session, persist, std::move(record));
         }
         if (*better == *target) {
             break;
@@ -467,6 +537,13 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
     session.notes().push_back(options.six_method == SixMethod::midpoint
                                   ? "offsets from the midpoint of +1 g and -1 g"
                                   : "offsets from the mean of the four 0 g faces");
+    if (auto defect = defect_before_write(
+            Measurements{part_offset, record.noise_g, std::nullopt, solution->sensitivity},
+            correction_nulling(part_offset, {0, 0, 0}), true, options.limits, record.checks)) {
+        record.failure = *defect;
+        return conclude(session, persist, std::move(record));
+    }
+    record.checks.clear();
     auto target = registers_nulling(part_offset, {0, 0, 0});
     if (!target) {
         return session.fail(target.error());
@@ -705,6 +782,9 @@ Result<FixtureStep> run_six_fixture(const ProcedureEnv& env, const ProcedureOpti
         record.checks = check_limits(Measurements{{}, record.noise_g, std::nullopt, std::nullopt},
                                      options.limits);
         record.pass = all_pass(record.checks);
+        if (!record.pass) {
+            record.failure = failed_checks(record.checks);
+        }
         if (auto done = session.complete(); !done) {
             return done.error();
         }

@@ -37,6 +37,12 @@ struct Measurements {
 };
 
 std::vector<LimitCheck> check_limits(const Measurements& measured, const Limits& limits);
+
+// Whether the registers can hold `correction_g`, as a check: the axis furthest past its end,
+// in mg, against the register's end on that side widened by the half LSB rounding allows
+// (+249.02 and -250.98 mg).
+LimitCheck register_reach_check(const Vec3& correction_g);
+
 bool all_pass(const std::vector<LimitCheck>& checks);
 
 }  // namespace accelcal

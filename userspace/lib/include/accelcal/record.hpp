@@ -49,6 +49,8 @@ struct CalibrationRecord {
     std::vector<LimitCheck> checks;
     std::vector<std::string> notes;
     bool pass = false;
+    // Why a measured board failed, for the operator and the line; empty on a pass.
+    std::string failure;
 };
 
 nlohmann::json to_json(const CalibrationRecord& record);

@@ -17,6 +17,10 @@ constexpr std::size_t face_index(const Face& face) {
 // The 0 g offset the part shows apart from its OFF registers: measured - gravity - OFF.
 Vec3 remove_register_offset(const Vec3& measured_g, const Triple& off_lsb);
 
+// What the registers must add in all to null `offset_g`, the offset seen with `current_lsb`
+// applied: the total, not a step, so a range check covers what they would finally hold.
+Vec3 correction_nulling(const Vec3& offset_g, const Triple& current_lsb);
+
 // New OFF register values (total, not a delta) that null `offset_g`, the offset seen with
 // `current_lsb` applied. Rounded to nearest; out-of-range axes are refused.
 Result<Triple> registers_nulling(const Vec3& offset_g, const Triple& current_lsb);
