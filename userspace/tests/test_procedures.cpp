@@ -261,14 +261,66 @@ TEST_CASE("flat refuses the wrong face", "[procedures][flat]") {
     CHECK(bench.device.calibbias_history.empty());
 }
 
-TEST_CASE("an offset beyond the register is refused with axis and value", "[procedures][range]") {
+TEST_CASE("an offset beyond the register is a measured FAIL, refused quickly with axis and value",
+          "[procedures][range]") {
     Bench bench(12, 14);
     bench.device.physics.bias_g = {0.01, 0.3, 0.0};
+    REQUIRE(bench.device.set_calibbias(Axis::x, 5).ok());
+    bench.device.calibbias_history.clear();
     auto record = run_flat(bench.env(), bench.options, bench.persist);
-    REQUIRE_FALSE(record.ok());
-    CHECK(record.error().kind == ErrorKind::range);
-    CHECK(record.error().message.find("axis Y needs an offset of -30") != std::string::npos);
+    REQUIRE(record.ok());
+    CHECK_FALSE(record->pass);
+    CHECK(record->failure.find("axis Y needs an offset of -30") != std::string::npos);
+    const auto reach =
+        std::find_if(record->checks.begin(), record->checks.end(),
+                     [](const LimitCheck& c) { return c.name == "register_reach_mg"; });
+    REQUIRE(reach != record->checks.end());
+    CHECK_FALSE(reach->pass);
+    CHECK(reach->value == Catch::Approx(300.0).margin(2.0));
+    CHECK(reach->limit == Catch::Approx(250.98).margin(0.01));
+    // The still windows and one short average, not a wait for the timeout.
+    CHECK(bench.device.samples_taken() < 1000);
     CHECK(bench.device.calibbias_history.empty());
+    CHECK(*bench.device.calibbias() == Triple{5, 0, 0});
+    CHECK(bench.persisted == 0);
+}
+
+TEST_CASE("flat on a steep lean fails measured and asks whether the board is level",
+          "[procedures][range]") {
+    Bench bench(14, 31);
+    const double lean = 40.0 * 3.14159265358979 / 180.0;
+    bench.device.physics.gravity_g = {std::sin(lean), 0.0, std::cos(lean)};
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK_FALSE(record->pass);
+    CHECK(record->failure.find("axis X needs an offset of -642.") != std::string::npos);
+    CHECK(record->failure.find("is the board level with +Z up?") != std::string::npos);
+    CHECK(bench.device.calibbias_history.empty());
+}
+
+TEST_CASE("a still part noisier than its limit is a measured FAIL, not a timeout",
+          "[procedures][noise]") {
+    Bench bench(14, 26);
+    // White noise, 15 mg per sample at the fake's LNOISE: the part's own, not a vibration.
+    bench.device.physics.noise_g = 0.015 * 126.0 / 99.0;
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK_FALSE(record->pass);
+    CHECK(record->failure.find("too noisy") != std::string::npos);
+    CHECK(bench.device.samples_taken() < 2000);
+    CHECK(bench.device.calibbias_history.empty());
+    CHECK(bench.persisted == 0);
+}
+
+TEST_CASE("a still board whose offsets put |g| at 0.87 or 1.2 g calibrates flat",
+          "[procedures][flat][offsets]") {
+    const Vec3 bias = GENERATE(Vec3{0.05, -0.05, -0.135}, Vec3{0.195, 0.195, 0.17});
+    Bench bench(14, 27);
+    bench.device.physics.bias_g = bias;
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK(record->pass);
+    CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
 }
 
 TEST_CASE("failed limits leave the as-found calibbias and save nothing", "[procedures][limits]") {
@@ -398,6 +450,40 @@ TEST_CASE("six-position fixture mode passes a typical part with gain and cross-a
     CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
 }
 
+TEST_CASE("six-position calibrates a still board whose offsets put |g| at 0.87 or 1.2 g",
+          "[procedures][six][offsets]") {
+    const Vec3 bias = GENERATE(Vec3{0.05, -0.05, -0.135}, Vec3{0.195, 0.195, 0.17});
+    SECTION("fixture mode") {
+        Bench bench(14, 28);
+        bench.device.physics.bias_g = bias;
+        const std::optional<CalibrationRecord> record = run_fixture_faces(bench);
+        REQUIRE(record.has_value());
+        CHECK(record->pass);
+        CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+    }
+    SECTION("operator mode") {
+        Bench bench(14, 29);
+        bench.device.physics.bias_g = bias;
+        rotate_through_faces(bench.device, 3000);
+        auto record = run_six_operator(bench.env(), bench.options, bench.persist);
+        REQUIRE(record.ok());
+        CHECK(record->pass);
+        CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+    }
+}
+
+TEST_CASE("six-position with an offset beyond the register fails measured, writing nothing",
+          "[procedures][range][six]") {
+    Bench bench(14, 25);
+    bench.device.physics.bias_g = {0.02, -0.27, 0.01};
+    const std::optional<CalibrationRecord> record = run_fixture_faces(bench);
+    REQUIRE(record.has_value());
+    CHECK_FALSE(record->pass);
+    CHECK(record->failure.find("axis Y needs an offset of +27") != std::string::npos);
+    CHECK(bench.device.calibbias_history.empty());
+    CHECK(bench.persisted == 0);
+}
+
 TEST_CASE("fixture mode refuses the wrong face and keeps the state", "[procedures][six]") {
     Bench bench(12, 21);
     bench.device.physics.gravity_g = {0.0, 0.0, 1.0};
@@ -469,4 +555,54 @@ TEST_CASE("LNOISE is used while measuring and put back after", "[procedures][set
     CHECK(seen_low_noise);
     CHECK_FALSE(*bench.device.low_noise());
     CHECK(*bench.device.scale() == (*bench.device.scale_available())[2]);
+}
+
+namespace {
+
+// Keeps the waiting messages the operator is shown.
+class RecordingFeedback : public Feedback {
+  public:
+    std::vector<std::string> statuses;
+    void prompt(std::string_view) override {}
+    void status(std::string_view message) override {
+        if (message.starts_with("waiting for")) {
+            statuses.emplace_back(message);
+        }
+    }
+    void progress(std::string_view, std::size_t, std::size_t) override {}
+};
+
+}  // namespace
+
+TEST_CASE("waiting messages name the wait and the time left, at most twice a second",
+          "[procedures][feedback]") {
+    using namespace std::chrono_literals;
+    Bench bench(14, 30);
+    RecordingFeedback feedback;
+    // The clock runs on the samples fed, at the 800 Hz the procedure picks: 1.25 ms each.
+    std::size_t taken = 0;
+    const ProcedureEnv env{bench.device, feedback, bench.cancel, [&taken] {
+                               return std::chrono::steady_clock::time_point{} + taken * 1250us;
+                           }};
+    // Turning slowly the whole time: every 64-sample window reads a new angle.
+    bench.device.on_sample = [&taken](std::size_t n, FakeDevice::Physics& p) {
+        taken = n;
+        const double a = 0.0002 * static_cast<double>(n);
+        p.gravity_g = {std::sin(a), 0.0, std::cos(a)};
+    };
+    bench.options.timeout = 10s;
+    auto record = run_flat(env, bench.options, bench.persist);
+    REQUIRE_FALSE(record.ok());
+    CHECK(record.error().message.find(
+              "timed out after 10 s waiting for the board to be still: moving") !=
+          std::string::npos);
+    // 125 windows, each with other numbers in its reason.
+    CHECK(bench.device.samples_taken() >= 8000);
+    REQUIRE(feedback.statuses.size() >= 2);
+    CHECK(feedback.statuses.size() <= 21);
+    CHECK(feedback.statuses.front().find("waiting for the board to be still (10 s left)") == 0);
+    for (const std::string& status : feedback.statuses) {
+        CHECK(status.find(" s left): ") != std::string::npos);
+    }
+    CHECK(feedback.statuses.back().find("(5 s left): moving") != std::string::npos);
 }

@@ -50,6 +50,8 @@ struct CalibrationRecord {
     std::vector<LimitCheck> checks;
     std::vector<std::string> notes;
     bool pass = false;
+    // Why a measured board failed, for the operator and the line; empty on a pass.
+    std::string failure;
 };
 
 // The shape of every JSON document the tool prints or logs; a reader checks it before it
