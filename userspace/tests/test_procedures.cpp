@@ -369,6 +369,23 @@ TEST_CASE("verify measures without writing", "[procedures][verify]") {
     CHECK(bench.device.calibbias_history.empty());
 }
 
+TEST_CASE("verify after six positions judges the vertical axis by the saved sensitivity",
+          "[procedures][verify]") {
+    Bench bench(14, 19);
+    // A calibrated part (no 0 g offset left) 1.2 % sensitive on Z: it reads 1.012 g on +Z.
+    bench.device.physics.gain = {1.0, 1.0, 1.012};
+    auto plain = run_verify(bench.env(), bench.options);
+    REQUIRE(plain.ok());
+    CHECK_FALSE(plain->pass);
+    CHECK((*plain->residual_g)[2] * 1e3 == Catch::Approx(12.0).margin(0.5));
+    bench.options.saved_sensitivity = Vec3{1.0, 1.0, 1.012};
+    auto six = run_verify(bench.env(), bench.options);
+    REQUIRE(six.ok());
+    CHECK(six->pass);
+    CHECK(std::fabs((*six->residual_g)[2]) * 1e3 < 0.5);
+    CHECK(bench.device.calibbias_history.empty());
+}
+
 namespace {
 
 // Turns the board to the next face every `dwell` samples, through a tilt in between.

@@ -317,7 +317,7 @@ class Command {
         if (!journal) {
             return report_error(journal.error());
         }
-        const int code = run_procedure(name, options, *procedure_options);
+        const int code = run_procedure(name, options, *procedure_options, *saved);
         if (const auto kept = journal->close(); kept) {
             std::cerr << "iio-accel-cal: " << *kept << std::endl;
         }
@@ -326,7 +326,8 @@ class Command {
 
   private:
     int run_procedure(const std::string& name, const CommandOptions& options,
-                      const ProcedureOptions& procedure_options) {
+                      const ProcedureOptions& procedure_options,
+                      const std::optional<StoredCalibration>& saved) {
         TerminalFeedback feedback;
         const ProcedureEnv env{*device_, feedback, cancel_};
         const Persist persist = [this](const CalibrationRecord& record) { return save(record); };
@@ -337,7 +338,11 @@ class Command {
             return finish(run_zero(env, procedure_options, persist));
         }
         if (name == "verify") {
-            return finish(run_verify(env, procedure_options));
+            ProcedureOptions verify_options = procedure_options;
+            if (saved) {
+                verify_options.saved_sensitivity = saved->sensitivity;
+            }
+            return finish(run_verify(env, verify_options));
         }
         if (name == "six") {
             return six(env, procedure_options, options, persist);

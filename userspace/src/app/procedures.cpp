@@ -631,11 +631,23 @@ Result<CalibrationRecord> run_verify(const ProcedureEnv& env, const ProcedureOpt
     record.faces.push_back(face_average(face, *stats));
     record.noise_g = stats->stddev();
     record.as_found_offset_g = flat_offset(stats->mean(), face);
-    record.part_offset_g = remove_register_offset(record.as_found_offset_g, session.as_found());
     record.residual_g = record.as_found_offset_g;
+    if (options.saved_sensitivity) {
+        // After six positions the vertical axis reads s x 1 g, not 1 g: judge it on that.
+        const std::size_t up = index(face.axis);
+        const double sensitivity = (*options.saved_sensitivity)[up];
+        (*record.residual_g)[up] = stats->mean()[up] - face.sign * sensitivity;
+        record.as_found_offset_g = *record.residual_g;
+        session.notes().push_back(fmt::format(
+            "{} up; the vertical axis is judged against the saved sensitivity {:.5f}; the "
+            "horizontal axes still carry cross-axis coupling and the table's tilt",
+            face.name(), sensitivity));
+    } else {
+        session.notes().push_back(fmt::format(
+            "{} up; the vertical axis's residual includes its sensitivity error", face.name()));
+    }
+    record.part_offset_g = remove_register_offset(record.as_found_offset_g, session.as_found());
     record.as_left_lsb = session.as_found();
-    session.notes().push_back(fmt::format(
-        "{} up; the vertical axis's residual includes its sensitivity error", face.name()));
     record.checks = check_limits(
         Measurements{record.part_offset_g, record.noise_g, record.residual_g, std::nullopt},
         options.limits);

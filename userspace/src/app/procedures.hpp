@@ -24,11 +24,14 @@ enum class SixMethod { mean_of_zero_g_faces, midpoint };
 struct ProcedureOptions {
     Limits limits;
     std::optional<std::size_t> samples;  // per measurement; default from the measured noise
-    std::optional<double> odr;           // default: 100 Hz where the device has it
+    std::optional<double> odr;           // default: the fastest rate the device has
     Face face{Axis::z, +1};
     std::chrono::milliseconds timeout{60000};
     SixMethod six_method = SixMethod::mean_of_zero_g_faces;
     std::string serial;
+    // verify: the sensitivities a six-position calibration saved, so the vertical axis is
+    // judged against what it should read (s x 1 g), not against 1 g.
+    std::optional<Vec3> saved_sensitivity;
     std::string tool_version;
     std::string timestamp;
     // The default N keeps noise under this at `noise_sigmas` sigma.
