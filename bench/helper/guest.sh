@@ -18,8 +18,11 @@ realistic_board() {
 		srand(s)
 		for (i = 0; i < 3; i++) {
 			if (rand() < 0.9) {
-				# Box-Muller; 1 - rand() keeps the log finite
-				v = 8500 * sqrt(-2 * log(1 - rand())) * cos(6.283185307 * rand())
+				# busybox awk has no log() or cos(): a normal deviate as the sum of
+				# twelve uniforms less 6 (Irwin-Hall, variance 1, tails cut at 6 sigma)
+				v = -6
+				for (k = 0; k < 12; k++) v += rand()
+				v *= 8500
 			} else {
 				v = (2 * rand() - 1) * 200000
 			}
@@ -40,9 +43,8 @@ set_board() {
 	_g=${2#*|}
 	_c=${_g#*|}
 	_g=${_g%%|*}
-	sim_set "$1" bias_ug $_b
-	sim_set "$1" gain_ppm $_g
-	sim_set "$1" cross_ppm $_c
+	sim_set "$1" bias_ug $_b && sim_set "$1" gain_ppm $_g && sim_set "$1" cross_ppm $_c ||
+		{ not_ok "the board's parameters reach the model" "$2"; exit 1; }
 }
 
 # result_line METHOD PART BOARD "BOARD-PARAMS" EXTRA...: the model's true 0 g offset
@@ -128,6 +130,10 @@ for part in 8451 8452 8453; do
 	while [ "$board" -le "$BOARDS" ]; do
 		seed=$((part * 1000 + board))
 		params=$(realistic_board "$seed")
+		case $params in
+		*[0-9]*\|*[0-9]*\|*[0-9]*) ;;
+		*) not_ok "mma$part board $board: seeded parameters" "got '$params'"; exit 1 ;;
+		esac
 
 		# The note's procedure, on the bare part over i2c-dev.
 		sim_load parts="$part" addrs=$ADDR seed=$seed >/dev/null || exit 1
