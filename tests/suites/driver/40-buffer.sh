@@ -4,7 +4,7 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
-plan 35
+plan 37
 
 SECONDS_RUN=10
 
@@ -30,10 +30,16 @@ check_capture() {
 		check_near "$mode: mean sample spacing is 1250 us" 1250 "$9" 25
 	fi
 	check_range "$mode: timestamps increase" 0.001 100000 "${10}"
-	# The model keeps making samples around the enable and disable: 40 of slack.
+	# The model keeps making samples around the enable and disable: 40 of slack. Losing
+	# more, or any overwritten in the part, must have been reported; how many a loaded
+	# host loses varies, so this is one check either way (with none to report it cannot
+	# fail, and the next check still bounds the reports).
+	need=0
 	if [ "$lost" -gt 40 ] || [ "$CAP_OVERWRITTEN" -gt 0 ]; then
-		check_range "$mode: the samples lost were reported" 1 1000000 "$CAP_OVERRUNS"
+		need=1
 	fi
+	check_range "$mode: the samples lost were reported ($lost lost, $CAP_OVERWRITTEN overwritten)" \
+		"$need" 1000000 "$CAP_OVERRUNS"
 	# each overrun stands for one sample lost at least
 	check_range "$mode: no more overruns reported than samples lost" 0 \
 		$((lost > 0 ? lost + CAP_OVERWRITTEN : CAP_OVERWRITTEN)) "$CAP_OVERRUNS"
@@ -68,9 +74,10 @@ check "FIFO capture runs" capture $SECONDS_RUN /tmp/fifo.bin
 check_capture fifo /tmp/fifo.bin 2 4096
 check_range "fifo: every sample is in the buffer or overwritten in the part" \
 	$((CAP_GENERATED - CAP_OVERWRITTEN - 40)) "$CAP_GENERATED" "$n"
-if [ "$CAP_OVERWRITTEN" -gt 0 ]; then
-	check_range "fifo: each overflow was reported" 1 1000000 "$CAP_OVERRUNS"
-fi
+# One check whether or not the part overflowed (it does under load): an overflow must
+# have been reported.
+check_range "fifo: an overflow was reported ($CAP_OVERWRITTEN overwritten)" \
+	$((CAP_OVERWRITTEN > 0 ? 1 : 0)) 1000000 "$CAP_OVERRUNS"
 irqs=$(sim_counter 0 irqs_int1)
 log "fifo: $irqs interrupts, $(sim_counter 0 transfers) transfers for $CAP_GENERATED samples"
 check_range "fifo: at most one interrupt per 15 samples" 1 $((CAP_GENERATED / 15)) "$irqs"
