@@ -166,9 +166,9 @@ absent "unopenable log: no store directory" "$work/dir-log-store"
 expect "restore --if-present with a working log: exit 0" 0 '' \
 	"${board[@]}" --store "$work/empty-store" --log "$work/restore.jsonl" --serial SN-1 \
 	restore --if-present
-# Through any context but local: the store key holds the URI and the serial (one board
-# per key on a station), made file-safe.
-remote_key=$(printf '%s' "xml:$ctx-name-mma8451-serial-SN-1" | sed 's/[^A-Za-z0-9._-]/_/g')
+# An xml: context is not a board elsewhere: its key is the device's own, without the URI
+# or the serial that a transport (ip:, usb:, serial:) would add.
+remote_key=name-mma8451
 logged "restore --if-present: the record has schema, command and the board's device object" \
 	"$work/restore.jsonl" '"schema_version":2' '"command":"restore --if-present"' \
 	'"device":{"bus_address":"","id":"iio:device0","label":"","name":"mma8451","store_key":"'"$remote_key"'"}' \

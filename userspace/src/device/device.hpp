@@ -73,9 +73,10 @@ class DeviceContext {
     virtual Result<std::unique_ptr<AccelDevice>> open(std::string_view selector) = 0;
 };
 
-// `local:` or `ip:HOST[:PORT]` or any other libiio URI. Over anything but `local:` the
-// store key starts with the URI, and ends with `serial` when one is given: a station
-// reaches many boards at one address, and each must keep its own file, lock and state.
+// `local:` or `ip:HOST[:PORT]` or any other libiio URI. Through a transport (`ip:`,
+// `usb:`, `serial:`) the store key starts with the URI, and ends with `serial` when one
+// is given: a station reaches many boards at one address, and each must keep its own
+// file, lock and state.
 Result<std::unique_ptr<DeviceContext>> open_iio_context(const std::string& uri,
                                                         const std::string& serial = {});
 

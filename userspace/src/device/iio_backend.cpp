@@ -590,9 +590,13 @@ Result<std::unique_ptr<DeviceContext>> open_iio_context(const std::string& uri,
     }
     ContextPtr context(raw_context, ContextDeleter{});
     const bool local = uri.rfind("local:", 0) == 0;
+    // A board reached over a transport (iiod, USB, serial) joins its key to the URI; an
+    // xml: context is a description, not a board elsewhere, and keeps the device's key.
     ContextIdentity identity;
-    if (!local) {
-        identity = {uri, serial};
+    for (const char* transport : {"ip:", "usb:", "serial:"}) {
+        if (uri.rfind(transport, 0) == 0) {
+            identity = {uri, serial};
+        }
     }
     return std::unique_ptr<DeviceContext>(
         std::make_unique<IioContext>(std::move(context), local, std::move(identity)));
