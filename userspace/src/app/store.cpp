@@ -50,6 +50,13 @@ std::filesystem::path CalibrationStore::six_state_path(const std::string& key) c
     return directory_ / (store_file_stem(key) + ".six-state.json");
 }
 
+void CalibrationStore::sync_directory() const {
+    FileDescriptor dir(::open(directory_.c_str(), O_RDONLY | O_DIRECTORY));
+    if (dir.get() >= 0) {
+        (void)::fsync(dir.get());
+    }
+}
+
 Result<void> CalibrationStore::ensure_directory() const {
     std::error_code ec;
     std::filesystem::create_directories(directory_, ec);
@@ -111,10 +118,7 @@ Result<void> CalibrationStore::replace_atomically(const std::filesystem::path& p
         return fail("rename");
     }
     // The rename itself is durable only once the directory is synced.
-    FileDescriptor dir(::open(directory_.c_str(), O_RDONLY | O_DIRECTORY));
-    if (dir.get() >= 0) {
-        (void)::fsync(dir.get());
-    }
+    sync_directory();
     return success();
 }
 
@@ -173,10 +177,7 @@ Result<void> CalibrationStore::remove_if_present(const std::filesystem::path& pa
         return store_error(path, "cannot remove: " + ec.message());
     }
     // As with a save, the removal lasts through a power loss only once the directory is synced.
-    FileDescriptor dir(::open(directory_.c_str(), O_RDONLY | O_DIRECTORY));
-    if (dir.get() >= 0) {
-        (void)::fsync(dir.get());
-    }
+    sync_directory();
     return success();
 }
 

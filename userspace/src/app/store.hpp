@@ -31,6 +31,8 @@ class CalibrationStore {
 
   private:
     Result<void> ensure_directory() const;
+    // Makes a rename or removal in the store directory last through a power loss.
+    void sync_directory() const;
     Result<std::optional<std::string>> read_if_present(const std::filesystem::path& path) const;
     Result<void> remove_if_present(const std::filesystem::path& path) const;
     Result<void> replace_atomically(const std::filesystem::path& path,
