@@ -24,21 +24,28 @@ stalling() {
 	return 1
 }
 
-# killed_run REG ARGS...: runs the helper on part IDX, kills it once REG's write has
-# opened a stall, and sets KILL_RC to its exit status (137 when the kill landed mid-run).
-killed_run() {
-	local reg=$1 log=/tmp/killed.$PART.log pid
-	shift
+# signalled_run SIGNAL REG ARGS...: runs the helper on part IDX, sends it SIGNAL once
+# REG's write has opened a stall, and sets KILL_RC to its exit status (137 when a KILL
+# landed mid-run) and KILL_LOG to its output.
+signalled_run() {
+	local signal=$1 reg=$2 pid
+	shift 2
+	KILL_LOG=/tmp/signalled.$PART.log
 	sim_set "$IDX" stall_after_write "$reg 1500"
-	"$CAL" --store "$STORE" -d "mma$PART" "$@" >"$log" 2>&1 &
+	"$CAL" --store "$STORE" -d "mma$PART" "$@" >"$KILL_LOG" 2>&1 &
 	pid=$!
 	wait_for 30 stalling "$IDX"
-	kill -9 "$pid"
+	kill -"$signal" "$pid"
 	wait "$pid"
 	KILL_RC=$?
 	sim_set "$IDX" stall_after_write "$reg 0"
-	log "mma$PART killed at the write of register $reg: exit $KILL_RC, OFF_X written $(off_writes "$IDX") times"
-	grep -v '^  ' "$log" | tail -n 3 | sed 's/^/#   /'
+	log "mma$PART sent SIG$signal at the write of register $reg: exit $KILL_RC, OFF_X written $(off_writes "$IDX") times"
+	grep -v '^  ' "$KILL_LOG" | tail -n 3 | sed 's/^/#   /'
+}
+
+# killed_run REG ARGS...: signalled_run with SIGKILL, which no program can clean up after.
+killed_run() {
+	signalled_run KILL "$@"
 }
 
 no_journal() {
@@ -127,19 +134,11 @@ six_kill() {
 
 # hup_run: SIGHUP (the terminal closed) ends the run with its rollback, as SIGINT does.
 hup_run() {
-	local tag="mma$PART flat sent SIGHUP" pid rc log=/tmp/hup.$PART.log
+	local tag="mma$PART flat sent SIGHUP"
 	user_settings 8 0
-	sim_set "$IDX" stall_after_write "$CTRL_REG4 1000"
-	"$CAL" --store "$STORE" -d "mma$PART" flat >"$log" 2>&1 &
-	pid=$!
-	wait_for 30 stalling "$IDX"
-	kill -HUP "$pid"
-	wait "$pid"
-	rc=$?
-	sim_set "$IDX" stall_after_write "$CTRL_REG4 0"
-	grep -v '^  ' "$log" | tail -n 3 | sed 's/^/#   /'
-	check_eq "$tag: exits 4 (aborted procedure)" 4 "$rc"
-	check "$tag: it says it was interrupted" grep -q "interrupted" "$log"
+	signalled_run HUP $CTRL_REG4 flat
+	check_eq "$tag: exits 4 (aborted procedure)" 4 "$KILL_RC"
+	check "$tag: it says it was interrupted" grep -q "interrupted" "$KILL_LOG"
 	check_eq "$tag: the as-found registers stay" "5 -7 3 " "$(off_regs "$IDX")"
 	check_user_settings "$tag"
 	check "$tag: no unfinished-run journal is left" no_journal
