@@ -32,8 +32,12 @@
 extern unsigned int sim_reset_busy_us;
 extern int sim_nak_errno;
 
-/* A level line that re-fires more often than this per second is a storm. */
-#define SIM_STORM_FIRES_PER_S	2000
+/*
+ * A level line that fires this many times in a row without once going inactive is
+ * a storm. A count of fires, not a rate: a slow guest (TCG on a loaded host) storms
+ * as surely as a fast one, only later.
+ */
+#define SIM_STORM_FIRES		2000
 
 /* Register addresses, as in mma845x-facts.md */
 #define SIM_REG_STATUS		0x00
@@ -209,8 +213,7 @@ struct sim_line {
 	bool delivering;		/* inside generic_handle_irq_safe() */
 	bool flow_masked;		/* masked while delivering a level */
 	bool storm_hold;
-	unsigned int storm_fires;
-	ktime_t storm_window;
+	unsigned int storm_fires;	/* level fires since the line was last inactive */
 };
 
 struct sim_rng {

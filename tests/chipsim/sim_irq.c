@@ -239,18 +239,12 @@ void sim_irq_debugfs_init(struct sim_bus *bus)
 
 static bool sim_storm_check(struct sim_line *line)
 {
-	ktime_t now = ktime_get();
-
-	if (ktime_ms_delta(now, line->storm_window) >= MSEC_PER_SEC) {
-		line->storm_window = now;
-		line->storm_fires = 0;
-	}
-	if (++line->storm_fires <= SIM_STORM_FIRES_PER_S)
+	if (++line->storm_fires <= SIM_STORM_FIRES)
 		return false;
 	line->storm_hold = true;
 	sim_line_count(line, SIM_CNT_IRQ_STORMS);
-	pr_warn_ratelimited("mma845x_sim: line %lu storm: held after %u fires in 1 s until the line goes inactive\n",
-			    line->hwirq, SIM_STORM_FIRES_PER_S);
+	pr_warn_ratelimited("mma845x_sim: line %lu storm: held after %u fires in a row until the line goes inactive\n",
+			    line->hwirq, SIM_STORM_FIRES);
 	return true;
 }
 

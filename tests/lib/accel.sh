@@ -136,3 +136,15 @@ mainline_set_range() { # part range_g
 			END { print best }')
 	dev_write in_accel_scale "$_s"
 }
+
+# wait_samples IDX N: returns once part IDX has converted N more samples. A wait in
+# the model's own time: a "nothing happened" check after it has seen N conversions,
+# however slowly the loaded host ran the guest; fails after 30 s of wall time, which
+# only a part that stopped converting reaches.
+wait_samples() {
+	_ws_goal=$(($(sim_counter "$1" samples_generated) + $2))
+	wait_for 30 samples_reached "$1" "$_ws_goal"
+}
+samples_reached() { # IDX COUNT
+	[ "$(sim_counter "$1" samples_generated)" -ge "$2" ]
+}

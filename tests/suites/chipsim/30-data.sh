@@ -3,7 +3,7 @@
 # cross-axis, saturation, LNOISE's 4 g limit and the high-pass output.
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/chipsim/common.inc
-plan 38
+plan 39
 
 # range_check IDX ADDR PART BITS: +Z at 2/4/8 g reads counts per g on Z.
 range_check() {
@@ -64,12 +64,25 @@ check_eq "LNOISE at 8 g saturates at 4 g" "0 0 4095" "$(fresh $A 14)"
 sim_set 0 orientation +Z
 standby_write $A 0x19 0x0e 0x10 0x0f 0x03
 check_eq "HPF_OUT removes static gravity" "0 0 0" "$(fresh $A 14)"
+# Each output after the step is alpha = 100 / (100 + 2 pi 0.5) times the one before.
+# How many conversions lie between the step and each read comes from the model's
+# counter, read around it (one more for the conversion a read can straddle), so the
+# bounds hold however slowly the guest ran; 2 counts allow the model's rounding.
+hpf_bound() { # SCALE CONVERSIONS: SCALE * alpha^CONVERSIONS, less 2 counts
+	awk -v z="$1" -v n="$2" 'BEGIN { a = 100 / (100 + 3.14159265); for (i = 0; i < n; i++) z *= a
+		printf "%d\n", z - 2 }'
+}
+c0=$(sim_counter 0 samples_generated)
 sim_set 0 orientation 0 0 2000000
 z1=$(field 3 $(fresh $A 14))
-sleep 0.5
+c1=$(sim_counter 0 samples_generated)
+check_range "a 1 g step passes the high-pass, decayed by at most the $((c1 - c0 + 1)) conversions since" \
+	"$(hpf_bound 4096 $((c1 - c0 + 1)))" 4098 "$z1"
+check "50 conversions later" wait_samples 0 50
 z2=$(field 3 $(fresh $A 14))
-check_range "a 1 g step passes the high-pass" 1000 4096 "$z1"
-check "and then decays" test "$z2" -lt "$z1"
+c2=$(sim_counter 0 samples_generated)
+check_range "and then decays: at least 49 conversions after the first read, at most $((c2 - c0 + 1)) after the step" \
+	"$(hpf_bound 4096 $((c2 - c0 + 1)))" "$(($(hpf_bound "$z1" 49) + 4))" "$z2"
 check_eq "8452 keeps HPF_OUT" $((0x10)) "$(wr 0x1d 0x2a 0 && wr 0x1d 0x0e 0x10 && rd 0x1d 0x0e)"
 sim_unload
 

@@ -84,7 +84,8 @@ hpf_ratio() { # CTRL1 CTRL2 SEL
 	wr $A 0x2a 0 && sim_set 0 orientation +Z || return 1
 	wr $A 0x2b "$2" && wr $A 0x0e 0x10 && wr $A 0x0f "$3" || return 1
 	wr $A 0x09 0 && wr $A 0x09 0x80 && wr $A 0x2a "$1" || return 1
-	sleep 0.05
+	# a few conversions at rest first, so the FIFO holds the step's start
+	wait_samples 0 3 || return 1
 	sim_set 0 orientation 0 0 2000000
 	wait_for 5 fifo_full || return 1
 	wr $A 0x2a 0

@@ -4,7 +4,7 @@
 # irq_test stands in for a driver: a oneshot threaded handler that only counts.
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/chipsim/common.inc
-plan 40
+plan 49
 
 A=0x1c
 c() { sim_counter 0 "$1"; }
@@ -35,7 +35,7 @@ check "irq_test takes edge-falling" sim_set 0 irq_test edge-falling
 check_eq "irq_test reads back" edge-falling "$(sim_get 0 irq_test)"
 wr $A 0x2a 0x29
 check "the first sample interrupts" wait_for 3 handled_at_least 1
-sleep 0.5
+check "six more samples converted, none read" wait_samples 0 6
 check_eq "an unread sample keeps the line low: no second edge" 1 "$(c irqs_int1)"
 for n in 2 3; do
 	burst $A 0x01 6 >/dev/null
@@ -64,10 +64,14 @@ check_eq "level-high against IPOL=0 is counted as active at idle" 2 "$(c irq_idl
 check "and storms" wait_for 5 at_least irq_storms 1
 sim_set 0 irq_test none
 wr $A 0x2c 0x02
-sim_set 0 irq_test level-high
+idle0=$(c irq_idle_active)
 n1=$(c irqs_int1)
-sleep 0.3
-check_eq "with IPOL=1 level-high is quiet at idle" "$n1" "$(c irqs_int1)"
+sim_set 0 irq_test level-high
+# The part is in standby: no clock to wait on. The model decides at the request
+# whether the requested level is on the line (irq_idle_active); a line it finds
+# inactive has nothing that could fire it later.
+check_eq "with IPOL=1 level-high is not active at idle" "$idle0" "$(c irq_idle_active)"
+check_eq "and quiet" "$n1" "$(c irqs_int1)"
 sim_set 0 irq_test none
 
 # routing to INT2
@@ -82,12 +86,12 @@ sim_set 0 irq_test none
 
 # freefall/motion: motion above 1.008 g on Z, latched until FF_MT_SRC is read
 standby_write $A 0x19 0x2d 0x04 0x2e 0x04 0x15 0xe0 0x17 0x10 0x18 0x00
-sleep 0.2
+check "20 samples at 1 g" wait_samples 0 20
 check_eq "1 g is below a 1.008 g motion threshold" 0 "$(rd $A 0x16)"
 sim_set 0 orientation 0 0 1500000
 check "1.5 g on Z raises FF_MT" wait_for 3 src_has 4
 sim_set 0 orientation +Z
-sleep 0.1
+check "10 samples back at 1 g" wait_samples 0 10
 check_eq "FF_MT_SRC latched EA and ZHE" $((0xa0)) "$(rd $A 0x16)"
 check_eq "reading FF_MT_SRC cleared it" 0 "$(rd $A 0x16)"
 check_eq "and SRC_FF_MT in INT_SOURCE" 0 "$(int_src)"
@@ -97,9 +101,14 @@ check_eq "ZHP marks the negative direction" $((0xb0)) "$(rd $A 0x16)"
 sim_set 0 orientation 0 0 0
 standby_write $A 0x00 0x15 0xb8 0x17 0x03 0x18 100
 rd $A 0x16 >/dev/null
+ff0=$(c samples_generated)
 wr $A 0x2a 0x19
-sleep 0.3
-check_eq "freefall needs 100 samples of debounce" 0 "$(rd $A 0x16)"
+check "30 samples into the debounce" wait_samples 0 30
+ff_src=$(rd $A 0x16)
+ff_seen=$(($(c samples_generated) - ff0))
+# at 100 Hz in normal mode the debounce counts one step per sample
+check "freefall needs 100 samples of debounce: nothing after $ff_seen" \
+	test "$ff_src" -eq 0 -a "$ff_seen" -lt 100
 check "freefall (all axes below 0.189 g) after the debounce" wait_for 5 src_has 4
 check_eq "freefall sets EA" $((0x80)) "$(rd $A 0x16)"
 standby_write $A 0x00 0x18 40
@@ -111,17 +120,19 @@ sim_set 0 orientation +Z
 
 # transient: high-passed, so only the step passes
 standby_write $A 0x19 0x15 0x00 0x2d 0x20 0x2e 0x20 0x1d 0x18 0x1f 0x08 0x20 0x00
-sleep 0.2
+check "20 samples of static 1 g" wait_samples 0 20
 check_eq "static 1 g is no transient" 0 "$(rd $A 0x1e)"
 sim_set 0 orientation 0 0 2000000
 check "a 1 g step on Z is a transient" wait_for 3 src_has 32
 check_eq "TRANSIENT_SRC: EA and ZTRANSE" $((0x60)) "$(rd $A 0x1e)"
-sleep 0.5
+# at 100 Hz the 4 Hz cutoff keeps 0.8 of the step per sample: below the 0.5 g
+# threshold after 4 samples, so after 50 nothing can latch again
+check "50 samples for the step to decay" wait_samples 0 50
 rd $A 0x1e >/dev/null
-sleep 0.2
+check "20 more samples" wait_samples 0 20
 check_eq "once the step has decayed nothing new latches" 0 "$(rd $A 0x1e)"
 standby_write $A 0x19 0x1d 0x19
-sleep 0.1
+check "10 samples with the filter bypassed" wait_samples 0 10
 rd $A 0x1e >/dev/null
 check "with HPF_BYP static gravity keeps re-latching" wait_for 3 src_has 32
 

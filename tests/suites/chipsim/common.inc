@@ -1,6 +1,8 @@
 # Helpers shared by the chip model's self-tests (sourced after bench.sh).
 # Raw I2C through i2c-dev: no driver is involved anywhere in this suite.
 
+. /bench/tests/lib/accel.sh
+
 modprobe i2c-dev 2>/dev/null
 
 # Loads the model with the given arguments, adapter only unless told otherwise,
@@ -78,3 +80,4 @@ field() {
 	shift
 	eval "echo \${$_n}"
 }
+

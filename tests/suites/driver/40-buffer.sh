@@ -24,11 +24,15 @@ check_capture() {
 	check_eq "$mode: x is 0 in every scan" "0 0" "$3 $4"
 	check_eq "$mode: y is 0 in every scan" "0 0" "$5 $6"
 	check_eq "$mode: z is 1 g in every scan" "${12} ${12}" "$7 $8"
-	if [ "$lost" -gt 40 ]; then
-		check_range "$mode: mean spacing is a multiple of 1250 us or more" 1225 100000 "$9"
-	else
-		check_near "$mode: mean sample spacing is 1250 us" 1250 "$9" 25
-	fi
+	# The mean spacing is the span over n - 1 gaps. The span holds 1250 us for each gap,
+	# each sample lost inside it (all lost ones, or all but the 40 of slack around the
+	# enable and disable) and each conversion the model skipped while the guest stalled;
+	# 25 us (2 %) is the timestamps' own spread, as with nothing lost.
+	inside_min=$((lost > 40 ? lost - 40 : 0))
+	inside_max=$((lost > 0 ? lost + CAP_SLIPPED : CAP_SLIPPED))
+	gaps=$((n > 1 ? n - 1 : 1))
+	check_range "$mode: mean spacing is 1250 us times the conversions per gap ($lost lost, $CAP_SLIPPED slipped)" \
+		$((1250 * (gaps + inside_min) / gaps - 25)) $((1250 * (gaps + inside_max) / gaps + 25)) "$9"
 	check_range "$mode: timestamps increase" 0.001 100000 "${10}"
 	# The model keeps making samples around the enable and disable: 40 of slack. Losing
 	# more, or any overwritten in the part, must have been reported; how many a loaded

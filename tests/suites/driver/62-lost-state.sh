@@ -2,9 +2,13 @@
 # buffer (FIFO and data-ready trigger) and an armed event must notice it, replay
 # the configuration (calibbias included) and go on.
 . /bench/tests/lib/bench.sh
+. /bench/tests/lib/accel.sh
 . /bench/tests/suites/driver/common.inc
 
-plan 22
+plan 29
+
+losses_logged() { dmesg | grep -c "lost its configuration"; }
+loss_logged_after() { [ "$(losses_logged)" -gt "$1" ]; } # COUNT-BEFORE
 
 drv_up mma8451 parts=8451 || exit 1
 sim_set 0 noise_ug_rthz 0 0
@@ -18,20 +22,22 @@ configured=$(cfg_regs)
 for mode in fifo trigger; do
 	buffer_source $mode
 	check "$mode: capture starts" put buffer/enable 1
-	sleep 1
+	check "$mode: 100 conversions" wait_samples 0 100
 	before=$(attr buffer/data_available)
 	check_range "$mode: capture runs before the loss" 50 100000 "$before"
 	# what the buffer holds now was taken before the loss: leave it out
 	dd if="/dev/$(basename "$DEV")" of=/dev/null bs=$((before * 16)) count=1 2>/dev/null
-	logged=$(dmesg | grep -c "lost its configuration")
+	logged=$(losses_logged)
 	sim_set 0 power_loss 1
-	sleep 3
-	after=$(attr buffer/data_available)
+	# The part converts nothing between the loss and the replay, so the model's
+	# count after the driver has said so is what the buffer can have gained since.
+	check "$mode: the driver finds and logs the loss" wait_for 10 loss_logged_after "$logged"
+	check "$mode: 200 conversions after the replay" wait_samples 0 200
 	check "$mode: capture stops" put buffer/enable 0
 	after=$(attr buffer/data_available)
-	log "$mode: $before scans before the loss, $after in the 3 s after it"
-	# 100 Hz for 3 s: at least 2 s of it after the replay
-	check_range "$mode: capture went on after the power loss" 200 100000 "$after"
+	log "$mode: $before scans before the loss, $after after it"
+	# all 200, less what may still sit in the part: one FIFO watermark (32)
+	check_range "$mode: capture went on after the power loss" 168 100000 "$after"
 	check_eq "$mode: OFF_Z is back in the part" 32 "$(sim_reg 0 0x31)"
 	rm -f /tmp/lost.bin
 	[ "$after" -gt 0 ] && dd if="/dev/$(basename "$DEV")" of=/tmp/lost.bin bs=$((after * 16)) count=1 2>/dev/null
@@ -39,7 +45,6 @@ for mode in fifo trigger; do
 	log "$mode: stats $*"
 	# a few scans may have left before the loss; none without the calibbias after it
 	check_eq "$mode: z is 1 g plus calibbias in every scan after the loss" "$z $z" "${6:-} ${7:-}"
-	check_range "$mode: the loss was logged" $((logged + 1)) 1000 "$(dmesg | grep -c "lost its configuration")"
 	check_eq "$mode: every configuration register restored" "$configured" "$(cfg_regs)"
 done
 
@@ -50,13 +55,15 @@ ev_probe_on
 put events/in_accel_mag_rising_value 8
 put events/in_accel_mag_rising_period 0.02
 check "event: transient x on" put events/in_accel_x_mag_rising_en 1
-sleep 0.5
+check "event: 50 conversions armed" wait_samples 0 50
+logged=$(losses_logged)
 sim_set 0 power_loss 1
-sleep 3
+check "event: the driver finds and logs the loss" wait_for 10 loss_logged_after "$logged"
+check "event: 10 conversions after the replay" wait_samples 0 10
 : >"$T/trace"
 sim_set 0 orientation +X
-sleep 1
-check "event: the transient fired after the power loss" grep -q 'code=0x101010300000000' "$T/trace"
+check "event: the transient fired after the power loss" \
+	wait_for 5 grep -q 'code=0x101010300000000' "$T/trace"
 check_eq "event: OFF_Z is back in the part" 32 "$(sim_reg 0 0x31)"
 put events/in_accel_x_mag_rising_en 0
 ev_probe_off

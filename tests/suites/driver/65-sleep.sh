@@ -2,9 +2,10 @@
 # device is suspended and resumed, without the platform sleeping): the driver's
 # suspend cuts the supplies, and resume puts the whole configuration back.
 . /bench/tests/lib/bench.sh
+. /bench/tests/lib/accel.sh
 . /bench/tests/suites/driver/common.inc
 
-plan 10
+plan 11
 
 drv_up mma8451 parts=8451 || exit 1
 sim_set 0 noise_ug_rthz 0 0
@@ -22,8 +23,9 @@ cycles=$(sim_counter 0 power_cycles)
 check "system sleep ($SLEEP_MODE, device test) returns" sleep_test
 before=$(attr buffer/data_available)
 check_range "the supplies were cut during sleep" $((cycles + 1)) 1000 "$(sim_counter 0 power_cycles)"
-sleep 0.5
-# 400 Hz for half a second
+# Half a second at 400 Hz in the model's time; the buffer may trail the part by a
+# FIFO watermark (32) and the read in progress, so half of it is a safe floor.
+check "200 conversions after resume" wait_samples 0 200
 check_range "the buffer fills again after resume" $((before + 100)) 100000 "$(attr buffer/data_available)"
 check "buffer stops" put buffer/enable 0
 check_eq "every configuration register restored after system sleep" "$configured" "$(cfg_regs)"
