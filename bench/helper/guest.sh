@@ -1,89 +1,43 @@
-# Guest side of the helper benchmark: the same seeded boards through AN4069's own
-# procedure and through iio-accel-cal flat. Prints one "# result ..." line per board.
-# BOARDS (default 100) boards per part; the host's run script sets it.
+# Guest side of the helper benchmark: seeded realistic boards (tests/lib/boards.sh)
+# through AN4069's own procedure and through iio-accel-cal's modes. Prints one
+# "# result ..." line per board and method. The host's run script prepends BOARDS
+# (boards per part for flat, default 100) and MODE_BOARDS (for each tilted-table and
+# six-position mode, the first MODE_BOARDS of them, default 30).
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
+# common.inc brings the board generator, tests/lib/boards.sh.
 . /bench/tests/suites/helper/common.inc
 
 BOARDS=${BOARDS:-100}
+MODE_BOARDS=${MODE_BOARDS:-30}
+# BUDGET_S (0: none): guest seconds for the whole run; each part stops starting boards
+# when the next would not fit in its third, and the verdicts count what ran.
+BUDGET_S=${BUDGET_S:-0}
+STORE=/tmp/bench-store
+LIMITS=/tmp/bench-limits.json
+# The part the helper calibrates through the driver (index 0) and the bare part the
+# note's procedure drives over i2c-dev (index 1), both on one model loaded once per part.
+HELPER_ADDR=0x1c
+NOTE_ADDR=0x1d
 
-# realistic_board SEED: one board as parts come off a line, seeded: per axis a 0 g
-# offset in ug (nine in ten from the typical +/-17 mg after mounting, taken as 2 sigma
-# of a normal; one in ten from a tail uniform out to +/-200 mg, the helper's own offset
-# limit, inside the register's -250..+248 mg), a gain error in ppm uniform in the
-# datasheet's +/-2.6 %, and six cross-axis terms in ppm uniform in its +/-1 %. Prints
-# "BIAS3 | GAIN3 | CROSS6".
-realistic_board() {
-	awk -v s="$1" 'BEGIN {
-		srand(s)
-		for (i = 0; i < 3; i++) {
-			if (rand() < 0.9) {
-				# busybox awk has no log() or cos(): a normal deviate as the sum of
-				# twelve uniforms less 6 (Irwin-Hall, variance 1, tails cut at 6 sigma)
-				v = -6
-				for (k = 0; k < 12; k++) v += rand()
-				v *= 8500
-			} else {
-				v = (2 * rand() - 1) * 200000
-			}
-			printf "%d ", v
-		}
-		printf "|"
-		for (i = 0; i < 3; i++) printf " %d", (2 * rand() - 1) * 26000
-		printf " |"
-		for (i = 0; i < 6; i++) printf " %d", (2 * rand() - 1) * 10000
-		printf "\n"
-	}'
-}
-
-# set_board IDX "BIAS3 | GAIN3 | CROSS6": the board's errors into the model.
-set_board() {
-	local _b _g _c
-	_b=${2%%|*}
-	_g=${2#*|}
-	_c=${_g#*|}
-	_g=${_g%%|*}
-	sim_set "$1" bias_ug $_b && sim_set "$1" gain_ppm $_g && sim_set "$1" cross_ppm $_c ||
-		{ not_ok "the board's parameters reach the model" "$2"; exit 1; }
-}
-
-# result_line METHOD PART BOARD "BOARD-PARAMS" EXTRA...: the model's true 0 g offset
-# (x y z) and flat's own target, the reading of the board lying exactly level with +Z
-# up, less (0, 0, 1 g): the offset plus Z's gain error on Z and the cross-axis terms of
-# Z's gravity on X (cross_ppm 2nd) and Y (4th), one ppm of 1 g being one ug (lx ly lz).
-result_line() {
-	local _m=$1 _p=$2 _n=$3 _g _c _extra _tx _ty _tz _gz _cxz _cyz
-	_g=${4#*|}
-	_c=${_g#*|}
-	_g=${_g%%|*}
-	shift 4
-	_extra="$*"
-	read -r _tx _ty _tz <"$BENCH_SIM_DEBUGFS/0/truth_offset_ug"
-	set -- $_g
-	_gz=$3
-	set -- $_c
-	_cxz=$2
-	_cyz=$4
-	echo "# result method=$_m part=$_p board=$_n x=$_tx y=$_ty z=$_tz lx=$((_tx + _cxz)) ly=$((_ty + _cyz)) lz=$((_tz + _gz)) $_extra"
-}
-
-ADDR=0x1c
 # The boards' offsets reach 200 mg and, with gain and cross-axis errors, read up to
 # 226 mg on one face: the bench measures the procedure, so it lets the helper correct
 # anything the register holds rather than fail a board on its 200 mg default limit.
-echo '{"offset_mg": 245}' >/tmp/bench-limits.json
+echo '{"offset_mg": 245}' >"$LIMITS"
 modprobe i2c-dev || { not_ok "load i2c-dev" "modprobe failed"; exit 1; }
 
-# The note's register writes, as its procedure gives them, to the part on BUS.
+# `flat --flip` comes from another branch: without it its rows say so and fail.
+if "$CAL" --help 2>&1 | grep -q -- '--flip'; then FLIP=1; else FLIP=0; fi
+
 reg_write() { # bus reg value
-	i2cset -f -y "$1" $ADDR "$2" "$3" || return 1
+	i2cset -f -y "$1" $NOTE_ADDR "$2" "$3" || return 1
 }
 
 # AN4069 section 5 as written: standby; 1.56 Hz with LNOISE, 2 g, high resolution;
 # clear the offsets; active; wait 2/ODR + 1 ms (1300 ms); one reading; truncating
 # division by the part's factor; standby; write; active.
 note_procedure() { # bus part
-	_bus=$1
+	local _bus=$1 _cpg _div _r _bytes _cal
 	_cpg=$(part_counts_per_g "$2" 2)
 	# 16 - bits of left justification, as a divisor: busybox awk has no pow().
 	case $2 in 8451) _div=4 ;; 8452) _div=16 ;; 8453) _div=64 ;; esac
@@ -94,7 +48,7 @@ note_procedure() { # bus part
 	for _r in 0x2f 0x30 0x31; do reg_write "$_bus" $_r 0x00 || return 1; done
 	reg_write "$_bus" 0x2a 0x3d || return 1
 	sleep 1.3
-	_bytes=$(i2ctransfer -f -y "$_bus" w1@$ADDR 0x01 r6@$ADDR) || return 1
+	_bytes=$(i2ctransfer -f -y "$_bus" w1@$NOTE_ADDR 0x01 r6@$NOTE_ADDR) || return 1
 	# Left-justified two's complement words -> counts; then the note's arithmetic with
 	# C's truncation toward zero: Cal = -a on X and Y, S - a on Z, times 512 / S.
 	_cal=$(echo "$_bytes" | awk -v div="$_div" -v cpg="$_cpg" '
@@ -125,44 +79,252 @@ note_procedure() { # bus part
 	reg_write "$_bus" 0x2a 0x3d || return 1
 }
 
+# fresh_board SEED PARAMS: the next board off the line on both parts: OFF_X/Y/Z = 0
+# (through the driver on the bound part, a power cycle on the bare one), level, still,
+# its seed and errors, and an empty store. Then checks that nothing of the last board
+# is left: registers, store, a helper still running, a buffer left on, the model's
+# truth. Prints "clean" or what leaked.
+fresh_board() {
+	local _seed=$1 _params=$2 _a _leak='' _bias _t
+	for _a in x y z; do
+		echo 0 >"$DEV/in_accel_${_a}_calibbias" || _leak="$_leak calibbias_$_a"
+	done
+	sim_set 1 power_loss 1
+	rm -rf "$STORE"
+	for _a in 0 1; do
+		sim_set $_a orientation +Z && sim_set $_a vibration 0 0 && sim_set $_a seed "$_seed" &&
+			board_set $_a "$_params" || _leak="$_leak model$_a"
+	done
+	_bias=$(board_params "$_params" bias)
+	for _a in 0 1; do
+		[ "$(off_regs $_a)" = "0 0 0 " ] || _leak="$_leak OFF$_a=$(off_regs $_a | tr ' ' ,)"
+		_t=$(sim_get $_a truth_offset_ug)
+		[ "$_t" = "$_bias" ] || _leak="$_leak truth$_a=$(echo $_t | tr ' ' ,)"
+		[ "$(sim_get $_a gain_ppm)" = "$(board_params "$_params" gain)" ] || _leak="$_leak gain$_a"
+		[ "$(sim_get $_a cross_ppm)" = "$(board_params "$_params" cross)" ] || _leak="$_leak cross$_a"
+	done
+	[ -e "$STORE" ] && _leak="$_leak store"
+	pidof iio-accel-cal >/dev/null && _leak="$_leak helper-running"
+	[ "$(cat "$DEV/buffer/enable" 2>/dev/null || echo 0)" = 0 ] || _leak="$_leak buffer"
+	[ "$(cat "$DEV/in_accel_scale") $(cat "$DEV/in_accel_sampling_frequency")" = "$user_setup" ] ||
+		_leak="$_leak scale/odr"
+	echo "${_leak:-clean}"
+}
+
+# fresh: fresh_board for the current board, a leak counted and shown.
+fresh() {
+	local _state
+	_state=$(fresh_board "$seed" "$params")
+	echo "# result method=fresh part=$part board=$board state=$_state"
+	[ "$_state" = clean ] || { leaks=$((leaks + 1)); log "mma$part board $board leaked:$_state"; }
+}
+
+# log_device_s LOG POSES: the records' device time in LOG (one JSON record a line), per pose.
+log_device_s() {
+	sed -n 's/.*"device_time_s": *\([0-9.eE+-]*\).*/\1/p' "$1" |
+		awk -v n="$2" '{ s += $1 } END { printf "%.3f\n", n ? s / n : 0 }'
+}
+
+# result METHOD PARAMS RC WALL_S DEVICE_S_PER_POSE [EXTRA...]: one result line for the
+# board in part 0 (the helper's) or, for the note, part 1.
+result() {
+	local _m=$1 _params=$2 _rc=$3 _wall=$4 _dev=$5 _idx=0 _t _l
+	shift 5
+	case $_m in note*) _idx=1 ;; esac
+	_t=$(sim_get $_idx truth_offset_ug)
+	_l=$(level_reading "$_params" $_t)
+	set -- $_t $_l "$@"
+	echo "# result method=$_m part=$part board=$board x=$1 y=$2 z=$3 lx=$4 ly=$5 lz=$6 rc=$_rc wall_s=$_wall device_s=$_dev reach=$reach ${7:+$7}"
+}
+
+elapsed() { awk -v a="$1" -v b="$(now_s)" 'BEGIN { printf "%.2f\n", b - a }'; }
+
+run_note() { # method
+	local _t0 _rc=0
+	_t0=$(now_s)
+	note_procedure "$bus" "$part" || _rc=1
+	result "$1" "$params" $_rc "$(elapsed "$_t0")" 1.300
+	[ $_rc -eq 0 ] || not_ok "note procedure, mma$part board $board" "i2c transfer failed"
+}
+
+# helper LOG ARGS...: one helper run on part 0, its records in LOG.
+helper() {
+	local _log=$1
+	shift
+	"$CAL" --store "$STORE" --limits "$LIMITS" -d "mma$part" --log "$_log" "$@" >/tmp/bench.out 2>&1
+}
+
+run_flat() { # method
+	local _t0 _rc
+	rm -f /tmp/bench.jsonl
+	_t0=$(now_s)
+	helper /tmp/bench.jsonl flat
+	_rc=$?
+	result "$1" "$params" $_rc "$(elapsed "$_t0")" "$(log_device_s /tmp/bench.jsonl 1)"
+}
+
+not_run() { # method why
+	echo "# result method=$1 part=$part board=$board notrun=1 reach=$reach"
+	not_ok "mma$part board $board: $1" "not run: $2"
+}
+
+run_flip_fixture() {
+	local _t0 _rc
+	rm -f /tmp/bench.jsonl
+	_t0=$(now_s)
+	sim_set 0 orientation $tilt
+	helper /tmp/bench.jsonl flat --flip --pose 1
+	_rc=$?
+	if [ $_rc -eq 0 ]; then
+		sim_set 0 orientation $turned
+		helper /tmp/bench.jsonl flat --flip --pose 2
+		_rc=$?
+	fi
+	result flip-fixture "$params" $_rc "$(elapsed "$_t0")" "$(log_device_s /tmp/bench.jsonl 2)"
+}
+
+# Operator mode: the helper measures the first pose, prompts on stderr and reads a line
+# once the operator has turned the board.
+run_flip_operator() {
+	local _t0 _rc _pid
+	rm -f /tmp/bench.jsonl /tmp/flip.in
+	mkfifo /tmp/flip.in
+	sim_set 0 orientation $tilt
+	_t0=$(now_s)
+	"$CAL" --store "$STORE" --limits "$LIMITS" -d "mma$part" --log /tmp/bench.jsonl \
+		flat --flip </tmp/flip.in >/tmp/bench.out 2>&1 &
+	_pid=$!
+	exec 3>/tmp/flip.in
+	if wait_for 60 grep -qi 'rotat' /tmp/bench.out; then
+		sim_set 0 orientation $turned
+		# in a subshell: a helper that already quit must not take the bench down by SIGPIPE
+		(echo >&3) 2>/dev/null
+	else
+		log "mma$part board $board: no prompt to rotate from flat --flip"
+	fi
+	exec 3>&-
+	wait $_pid
+	_rc=$?
+	result flip-operator "$params" $_rc "$(elapsed "$_t0")" "$(log_device_s /tmp/bench.jsonl 2)"
+}
+
+# Fixture mode with the default method (mean4); then the same five faces, kept from
+# before the sixth call, completed again with --method midpoint, whose offsets take a
+# face's tilt only to second order (its device time is the sixth call's alone).
+run_six_fixture() {
+	local _t0 _rc=0 _face _a _state=
+	rm -f /tmp/bench.jsonl /tmp/bench-six-state.json
+	_t0=$(now_s)
+	for _face in +X -X +Y -Y +Z -Z; do
+		sim_set 0 orientation $(face_gravity "$faces" "$_face")
+		if [ "$_face" = -Z ]; then
+			_state=$(ls "$STORE"/*.six-state.json) && cp "$_state" /tmp/bench-six-state.json
+		fi
+		helper /tmp/bench.jsonl six --face "$_face" || { _rc=$?; break; }
+	done
+	result six-fixture "$params" $_rc "$(elapsed "$_t0")" "$(log_device_s /tmp/bench.jsonl 6)"
+	if [ ! -e /tmp/bench-six-state.json ]; then
+		not_run six-fixture-midpoint "the first five faces did not pass"
+		return
+	fi
+	for _a in x y z; do echo 0 >"$DEV/in_accel_${_a}_calibbias"; done
+	cp /tmp/bench-six-state.json "$_state"
+	rm -f /tmp/bench.jsonl
+	_t0=$(now_s)
+	helper /tmp/bench.jsonl six --face -Z --method midpoint
+	_rc=$?
+	result six-fixture-midpoint "$params" $_rc "$(elapsed "$_t0")" "$(log_device_s /tmp/bench.jsonl 1)"
+}
+
+# Operator mode as 30-six-operator.sh turns the board: each face until the helper says
+# it is averaging it, then a pose that is no face for two of its stillness windows.
+run_six_operator() {
+	local _t0 _rc _pid _face _n
+	rm -f /tmp/bench.jsonl
+	sim_set 0 orientation 577350 577350 577350
+	_t0=$(now_s)
+	"$CAL" --store "$STORE" --limits "$LIMITS" -d "mma$part" --log /tmp/bench.jsonl \
+		--timeout 60 six >/tmp/bench.out 2>&1 &
+	_pid=$!
+	for _face in +Z -X +Y -Z +X -Y; do
+		sim_set 0 orientation $(face_gravity "$faces" "$_face")
+		wait_for 40 grep -q "averaging face $_face: " /tmp/bench.out || break
+		sim_set 0 orientation 577350 -577350 577350
+		_n=$(sim_counter 0 samples_generated)
+		wait_for 5 tilt_seen 0 "$_n" || break
+	done
+	wait_for 20 grep -q "lay the board still on any face to verify" /tmp/bench.out
+	sim_set 0 orientation $(face_gravity "$faces" +Z)
+	wait $_pid
+	_rc=$?
+	result six-operator "$params" $_rc "$(elapsed "$_t0")" "$(log_device_s /tmp/bench.jsonl 6)"
+}
+
 for part in 8451 8452 8453; do
+	sim_load parts="$part,$part" addrs=$HELPER_ADDR,$NOTE_ADDR client_names="mma$part,bench-bare" ||
+		exit 1
+	modprobe mma845x_i2c || { not_ok "load mma845x_i2c" "modprobe failed"; exit 1; }
+	wait_for 5 iio_dev_by_name "mma$part" || { not_ok "mma$part: an IIO device" "none"; exit 1; }
+	DEV=$(iio_dev_by_name "mma$part")
+	# Keep it powered: the registers read through the model must be the live ones.
+	echo on >"/sys/bus/i2c/devices/$(sim_info 0 client)/power/control" || exit 1
+	bus=$(sim_info 1 bus)
+	# What every helper run must put back, as the first board found it.
+	user_setup="$(cat "$DEV/in_accel_scale") $(cat "$DEV/in_accel_sampling_frequency")"
+	leaks=0
 	board=1
+	t_part=$(now_s)
 	while [ "$board" -le "$BOARDS" ]; do
+		# a board through every mode takes about 55 s of guest time, one through the
+		# level procedures 5 s
+		if [ "$BUDGET_S" -gt 0 ] && awk -v a="$t_part" -v b="$(now_s)" -v c=$((board <= MODE_BOARDS ? 60 : 6)) \
+			-v t="$BUDGET_S" 'BEGIN { exit !(b - a + c > t / 3) }'; then
+			log "mma$part: the time budget stops the run after $((board - 1)) boards"
+			break
+		fi
 		seed=$((part * 1000 + board))
 		params=$(realistic_board "$seed")
 		case $params in
 		*[0-9]*\|*[0-9]*\|*[0-9]*) ;;
 		*) not_ok "mma$part board $board: seeded parameters" "got '$params'"; exit 1 ;;
 		esac
-
-		# The note's procedure, on the bare part over i2c-dev.
-		sim_load parts="$part" addrs=$ADDR seed=$seed >/dev/null || exit 1
-		set_board 0 "$params"
-		bus=$(sim_info 0 bus)
-		t0=$(now_s)
-		if note_procedure "$bus" "$part"; then
-			t1=$(now_s)
-			result_line note "$part" "$board" "$params" \
-				wall_s=$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }') device_s=1.3
-		else
-			not_ok "note procedure, mma$part board $board" "i2c transfer failed"
+		# Reachable: the register (-250..+248 mg) holds the correction of the reading on
+		# +Z, which is the largest any mode needs (it carries Z's gain and cross terms).
+		reach=$(level_reading "$params" $(board_params "$params" bias) |
+			awk '{ r = 1; for (i = 1; i <= 3; i++) if (-$i < -250000 || -$i > 248000) r = 0; print r }')
+		t_board=$(now_s)
+		fresh
+		run_note note
+		run_flat flat
+		# the guest's cost of one board through both level procedures, setup included
+		echo "# result method=board-time part=$part board=$board wall_s=$(elapsed "$t_board")"
+		if [ "$board" -le "$MODE_BOARDS" ]; then
+			tilt=$(table_tilt "$seed")
+			set -- $tilt
+			turned="$((-$1)) $((-$2)) $3"
+			faces=$(face_tilts "$seed")
+			fresh
+			sim_set 1 orientation $tilt
+			sim_set 0 orientation $tilt
+			run_note note-tilt
+			run_flat flat-tilt
+			if [ "$FLIP" = 1 ]; then
+				fresh
+				run_flip_fixture
+				fresh
+				run_flip_operator
+			else
+				not_run flip-fixture "iio-accel-cal has no flat --flip"
+				not_run flip-operator "iio-accel-cal has no flat --flip"
+			fi
+			fresh
+			run_six_fixture
+			fresh
+			run_six_operator
 		fi
-		sim_unload
-
-		# The helper, through the project's driver.
-		helper_drv_up "$part" seed=$seed >/dev/null || exit 1
-		set_board 0 "$params"
-		t0=$(now_s)
-		"$CAL" --store /tmp/bench-store --limits /tmp/bench-limits.json -d "mma$part" --json flat >/tmp/bench.json 2>/dev/null
-		rc=$?
-		t1=$(now_s)
-		dev_s=$(sed -n 's/^ *"device_time_s": \([0-9.e+-]*\),*$/\1/p' /tmp/bench.json)
-		result_line helper "$part" "$board" "$params" \
-			wall_s=$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }') device_s=${dev_s:-0} rc=$rc
-		[ "$rc" -eq 0 ] || not_ok "helper, mma$part board $board" "exit $rc"
-		helper_drv_down
 		board=$((board + 1))
 	done
-	ok "mma$part: $BOARDS boards through both procedures"
+	check_eq "mma$part: every board started clean (registers, store, model, no helper left)" 0 "$leaks"
+	helper_drv_down
 done
 bench_end

@@ -1,4 +1,5 @@
 # Helpers for the iio-accel-cal suite (sourced after bench.sh and accel.sh).
+. /bench/tests/lib/boards.sh
 
 CAL=/usr/bin/iio-accel-cal
 STORE=/tmp/helper-store
@@ -38,13 +39,35 @@ six_samples() {
 	calc %d 'int(0.4 * 9 * (d * d * 400 + q * q / 12) / (200 * 200)) + 1' d="$_d" q="$((1000000 / _c))"
 }
 
-# check_truth IDX TAG: the model's effective 0 g offset is within RESIDUAL_MAX_UG.
+# board_up IDX SEED TAG: part IDX becomes the seeded realistic board SEED (boards.sh);
+# its parameters in BOARD.
+board_up() {
+	BOARD=$(realistic_board "$2")
+	sim_set "$1" seed "$2"
+	board_set "$1" "$BOARD" || { not_ok "$3: the board's parameters reach the model" "$BOARD"; return 1; }
+	log "$3: board $2: bias_ug | gain_ppm | cross_ppm $BOARD"
+}
+
+# check_level IDX TAG PARAMS: flat's target, the reading lying exactly level less
+# (0, 0, 1 g) (level_reading, boards.sh), is within RESIDUAL_MAX_UG on every axis.
+check_level() {
+	set -- "$1" "$2" $(level_reading "$3" $(sim_get "$1" truth_offset_ug))
+	log "$2: level reading less 1 g (ug) $3 $4 $5"
+	check_range "$2: X level reading within +/-$RESIDUAL_MAX_UG ug" -$RESIDUAL_MAX_UG $RESIDUAL_MAX_UG "$3"
+	check_range "$2: Y level reading within +/-$RESIDUAL_MAX_UG ug" -$RESIDUAL_MAX_UG $RESIDUAL_MAX_UG "$4"
+	check_range "$2: Z level reading within +/-$RESIDUAL_MAX_UG ug" -$RESIDUAL_MAX_UG $RESIDUAL_MAX_UG "$5"
+}
+
+# check_truth IDX TAG [EX EY EZ]: the model's effective 0 g offset is within
+# RESIDUAL_MAX_UG of EX EY EZ ug (default 0 0 0: what six reaches on exact faces;
+# mean4_alias, boards.sh, on tilted ones).
 check_truth() {
-	set -- "$1" "$2" $(sim_get "$1" truth_offset_ug)
-	log "$2: truth_offset_ug $3 $4 $5"
-	check_range "$2: true X offset within +/-$RESIDUAL_MAX_UG ug" -$RESIDUAL_MAX_UG $RESIDUAL_MAX_UG "$3"
-	check_range "$2: true Y offset within +/-$RESIDUAL_MAX_UG ug" -$RESIDUAL_MAX_UG $RESIDUAL_MAX_UG "$4"
-	check_range "$2: true Z offset within +/-$RESIDUAL_MAX_UG ug" -$RESIDUAL_MAX_UG $RESIDUAL_MAX_UG "$5"
+	local _i=$1 _tag=$2 _e="${3:-0} ${4:-0} ${5:-0}"
+	set -- $(sim_get "$_i" truth_offset_ug) $_e
+	log "$_tag: truth_offset_ug $1 $2 $3, expected $4 $5 $6"
+	check_near "$_tag: true X offset within +/-$RESIDUAL_MAX_UG ug of $4" "$4" "$1" $RESIDUAL_MAX_UG
+	check_near "$_tag: true Y offset within +/-$RESIDUAL_MAX_UG ug of $5" "$5" "$2" $RESIDUAL_MAX_UG
+	check_near "$_tag: true Z offset within +/-$RESIDUAL_MAX_UG ug of $6" "$6" "$3" $RESIDUAL_MAX_UG
 }
 
 # off_regs IDX: OFF_X OFF_Y OFF_Z as signed decimals from the model's dump.
