@@ -1,6 +1,7 @@
 # Flat calibration on each simulated part through the project's driver: a seeded
-# factory bias goes, the user's range and ODR come back, and the saved calibration
-# survives a reset. The 8451 and the 8452 share one model and run side by side.
+# realistic board (the 8453's seed 13 is a tail board, -193 mg on Z) reads level after
+# it, the user's range and ODR come back, and the saved calibration survives a reset.
+# The 8451 and the 8452 share one model and run side by side.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/helper/common.inc
@@ -8,13 +9,10 @@
 plan 49
 
 flat_part() { # part idx seed
-	local part=$1 idx=$2 seed=$3 tag="mma$1 flat" bias user_scale odr writes left
+	local part=$1 idx=$2 seed=$3 tag="mma$1 flat" user_scale odr writes left
 	local dev
 	dev=$(iio_dev_by_name "mma$part")
-	sim_set "$idx" seed "$seed"
-	bias=$(seeded_bias "$seed")
-	sim_set "$idx" bias_ug $bias
-	log "$tag: factory bias_ug $bias"
+	board_up "$idx" "$seed" "$tag"
 	# The user runs at 4 g and 50 Hz: the helper calibrates at 2 g and its own ODR, then
 	# puts both back.
 	tr ' ' '\n' <"$dev/in_accel_scale_available" | sort -g | sed -n 2p >"$dev/in_accel_scale"
@@ -22,7 +20,7 @@ flat_part() { # part idx seed
 	user_scale=$(cat "$dev/in_accel_scale")
 	odr=$(cat "$dev/in_accel_sampling_frequency")
 	run_cal /tmp/flat.$part.log -d "mma$part" --serial "SN$part" --json flat
-	check_eq "$tag: exits 0 (pass)" 0 $? && check_truth "$idx" "$tag"
+	check_eq "$tag: exits 0 (pass)" 0 $? && check_level "$idx" "$tag" "$BOARD"
 	check_eq "$tag: the user's 4 g scale is restored" "$user_scale" "$(cat "$dev/in_accel_scale")"
 	check_eq "$tag: the user's ODR is restored" "$odr" "$(cat "$dev/in_accel_sampling_frequency")"
 	check "$tag: JSON names the serial" grep -q "\"serial\": \"SN$part\"" /tmp/flat.$part.log

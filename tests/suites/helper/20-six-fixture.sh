@@ -1,6 +1,8 @@
 # Six-position calibration in fixture mode on each simulated part: one command per
 # face, the scenario turning the board between commands, the faces kept in the store.
-# The 8451 and the 8452 share one model and run side by side.
+# Seeded realistic boards (the 8453's seed 27 has a 133 mg tail offset on Y) on a
+# fixture whose faces are off by up to 0.5 degrees (boards.sh). The 8451 and the 8452
+# share one model and run side by side.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/helper/common.inc
@@ -8,15 +10,11 @@
 plan 64
 
 six_part() { # part idx seed
-	local part=$1 idx=$2 seed=$3 tag="mma$1 six fixture" bias n_face n face sens
-	sim_set "$idx" seed "$seed"
-	bias=$(seeded_bias "$seed")
-	sim_set "$idx" bias_ug $bias
-	sim_set "$idx" gain_ppm 15000 -12000 8000
-	# cross-axis coupling of 0.2 to 0.5 %, inside the part's typical +/-1 %: on one face
-	# it reads as offset, across the six it cancels
-	sim_set "$idx" cross_ppm 3000 -2000 4000 2500 -3500 5000
-	log "$tag: factory bias_ug $bias, gain_ppm 15000 -12000 8000, cross_ppm 3000 -2000 4000 2500 -3500 5000"
+	local part=$1 idx=$2 seed=$3 tag="mma$1 six fixture" n_face n face sens faces gain
+	# cross-axis coupling reads as offset on one face; across the six it cancels
+	board_up "$idx" "$seed" "$tag"
+	faces=$(face_tilts "$seed")
+	gain=$(board_params "$BOARD" gain)
 	rm -f /tmp/six.$part.jsonl
 	# Per face two fifths of flat's default count: the offsets average four faces
 	# (six_samples, common.inc).
@@ -26,28 +24,29 @@ six_part() { # part idx seed
 	n=0
 	for face in +X -Z +Y -X -Y +Z; do
 		n=$((n + 1))
-		sim_set "$idx" orientation "$face"
 		if [ $n -eq 3 ]; then
 			# The fixture turned the wrong way: refused, and the faces so far are kept.
-			sim_set "$idx" orientation -Z
+			sim_set "$idx" orientation $(face_gravity "$faces" -Z)
 			run_cal /tmp/six.$part.log -d "mma$part" --samples "$n_face" six --face "$face"
 			check_eq "$tag: wrong face for $face exits 4" 4 $?
 			check "$tag: the error names both faces" grep -q "wrong face: -Z is up, expected $face" /tmp/six.$part.log
-			sim_set "$idx" orientation "$face"
 		fi
+		sim_set "$idx" orientation $(face_gravity "$faces" "$face")
 		run_cal /tmp/six.$part.log -d "mma$part" --log /tmp/six.$part.jsonl --samples "$n_face" six --face "$face"
 		check_eq "$tag: face $face exits 0" 0 $?
 		if [ $n -lt 6 ]; then
 			check_eq "$tag: no register written before the sixth face" 0 "$(off_writes "$idx")"
 		fi
 	done
-	check_truth "$idx" "$tag"
+	# mean4 (the default) takes the faces' tilt as offset: the truth is what it leaves
+	check_truth "$idx" "$tag" $(mean4_alias "$faces")
 	sens=$(json_array /tmp/six.$part.jsonl sensitivity)
 	log "$tag: sensitivity $sens"
-	set -- $sens
-	check_near "$tag: X sensitivity 1.015" 1.015 "${1:-x}" 0.002
-	check_near "$tag: Y sensitivity 0.988" 0.988 "${2:-x}" 0.002
-	check_near "$tag: Z sensitivity 1.008" 1.008 "${3:-x}" 0.002
+	# The face tilts take at most 4e-5 off a sensitivity, the cross terms of a tilt 1e-4.
+	set -- $sens $gain
+	check_near "$tag: X sensitivity 1 + $4 ppm" "$(calc %.6f '1 + e / 1e6' e="$4")" "${1:-x}" 0.002
+	check_near "$tag: Y sensitivity 1 + $5 ppm" "$(calc %.6f '1 + e / 1e6' e="$5")" "${2:-x}" 0.002
+	check_near "$tag: Z sensitivity 1 + $6 ppm" "$(calc %.6f '1 + e / 1e6' e="$6")" "${3:-x}" 0.002
 	check "$tag: the saved file holds the sensitivities" grep -q sensitivity "$STORE"/*mma$part*.json
 	check_fail "$tag: the fixture state is gone once complete" ls "$STORE"/*mma$part*.six-state.json
 }
@@ -57,7 +56,7 @@ if helper_drv_up 8451,8452; then
 	helper_drv_down
 fi
 if helper_drv_up 8453; then
-	six_part 8453 0 23
+	six_part 8453 0 27
 	helper_drv_down
 fi
 dmesg_clean "no kernel warnings"

@@ -1,7 +1,8 @@
 # Six-position calibration in operator mode: the helper prompts and waits while the
 # scenario turns the simulated board through the faces, with a tilt in between, then
-# puts it down flat for the helper to verify. The 8451 and the 8452 share one model and
-# run side by side.
+# puts it down flat for the helper to verify. Seeded realistic boards (the 8453's seed
+# 37 has a -136 mg tail offset on Y), each face off by up to 0.5 degrees (boards.sh).
+# The 8451 and the 8452 share one model and run side by side.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/helper/common.inc
@@ -9,12 +10,10 @@
 plan 19
 
 operator_part() { # part idx seed
-	local part=$1 idx=$2 seed=$3 tag="mma$1 six operator" bias n_face pid face tilted rc
+	local part=$1 idx=$2 seed=$3 tag="mma$1 six operator" n_face pid face tilted rc faces
 	local op=/tmp/op.$1.log
-	sim_set "$idx" seed "$seed"
-	bias=$(seeded_bias "$seed")
-	sim_set "$idx" bias_ug $bias
-	log "$tag: factory bias_ug $bias"
+	board_up "$idx" "$seed" "$tag"
+	faces=$(face_tilts "$seed")
 	sim_set "$idx" orientation 577350 577350 577350
 	# Per face two fifths of flat's default count: the offsets average four faces
 	# (six_samples, common.inc).
@@ -23,7 +22,7 @@ operator_part() { # part idx seed
 	"$CAL" --store "$STORE" -d "mma$part" --timeout 60 --samples "$n_face" six >"$op" 2>&1 &
 	pid=$!
 	for face in +Z -X +Y -Z +X -Y; do
-		sim_set "$idx" orientation "$face"
+		sim_set "$idx" orientation $(face_gravity "$faces" "$face")
 		wait_for 40 grep -q "averaging face $face: " "$op" ||
 			not_ok "$tag: the helper measured $face" "no progress line for $face"
 		# Turning to the next face passes through no face at all: held for two of the
@@ -37,14 +36,15 @@ operator_part() { # part idx seed
 	# Put down on a face for the helper to verify its result.
 	wait_for 20 grep -q "lay the board still on any face to verify" "$op" ||
 		not_ok "$tag: the helper asks for a face to verify on" "no prompt"
-	sim_set "$idx" orientation +Z
+	sim_set "$idx" orientation $(face_gravity "$faces" +Z)
 	wait "$pid"
 	rc=$?
 	grep -v '^  ' "$op" | tail -n 25 | sed 's/^/#   /'
 	check_eq "$tag: exits 0" 0 "$rc"
 	check "$tag: it said what it was waiting for" grep -q "waiting for the board" "$op"
 	check "$tag: it prompted for the faces" grep -q "turn the board so one of these faces is up" "$op"
-	check_truth "$idx" "$tag"
+	# mean4 (the default) takes the faces' tilt as offset: the truth is what it leaves
+	check_truth "$idx" "$tag" $(mean4_alias "$faces")
 }
 
 if helper_drv_up 8451,8452; then
@@ -52,7 +52,7 @@ if helper_drv_up 8451,8452; then
 	helper_drv_down
 fi
 if helper_drv_up 8453; then
-	operator_part 8453 0 33
+	operator_part 8453 0 37
 	helper_drv_down
 fi
 dmesg_clean "no kernel warnings"
