@@ -195,7 +195,7 @@ run_flip_operator() {
 		flat --flip </tmp/flip.in >/tmp/bench.out 2>&1 &
 	_pid=$!
 	exec 3>/tmp/flip.in
-	if wait_for 60 grep -qi 'rotat' /tmp/bench.out; then
+	if wait_for 60 grep -q 'turn the board 180 degrees about the vertical axis' /tmp/bench.out; then
 		sim_set 0 orientation $turned
 		# in a subshell: a helper that already quit must not take the bench down by SIGPIPE
 		(echo >&3) 2>/dev/null
