@@ -1,4 +1,5 @@
 #include <cmath>
+#include <map>
 #include <random>
 
 #include <catch2/catch_approx.hpp>
@@ -108,6 +109,33 @@ TEST_CASE("the default sample count follows the measured noise", "[procedures][f
     CHECK(b->samples_per_face > 1800);
     CHECK(b->samples_per_face < 2700);
     CHECK(max_abs_mg(noisy.device.true_offset_g()) <= 1.25);
+}
+
+TEST_CASE("the 10-bit part's rounding costs at most the pose budget", "[procedures][flat]") {
+    // Typical parts at 800 Hz with LNOISE: 1.98 mg of noise, and the 8453's 3.9 mg count
+    // on top: (3 x 2.28 mg / 0.2 mg)^2 = 1169 samples, 1.46 s, without the budget; 882 from
+    // the noise alone. The 12-bit part's quarter-mg count leaves it at about 900. The
+    // estimated noise floor wanders, and the noise's own share of it sets the count when it
+    // asks for more than the budget: the 10-bit part is held near the 12-bit one instead of
+    // 1.32 times it.
+    std::map<int, double> device_s;
+    for (const int bits : {12, 10}) {
+        const int boards = 8;
+        for (int seed = 31; seed < 31 + boards; ++seed) {
+            Bench bench(bits, static_cast<unsigned>(seed));
+            bench.device.physics.noise_g = 0.00198 * 126.0 / 99.0;
+            bench.device.physics.bias_g = random_bias(static_cast<unsigned>(seed), 0.03);
+            auto record = run_flat(bench.env(), bench.options, bench.persist);
+            REQUIRE(record.ok());
+            CHECK(record->pass);
+            CHECK(max_abs_mg(bench.device.true_offset_g()) <= 1.25);
+            device_s[bits] += record->device_time_s / boards;
+        }
+    }
+    INFO("10-bit " << device_s[10] << " s, 12-bit " << device_s[12] << " s per board");
+    CHECK(device_s[10] <= 1.15 * device_s[12]);
+    CHECK(device_s[10] <= 1.32);
+    CHECK(device_s[12] >= 1.0);
 }
 
 TEST_CASE("flat spends its samples once: still windows and the check count towards the average",

@@ -76,8 +76,28 @@ class Session {
         if (noise_g > options_.limits.max_noise_mg * 1e-3) {
             return 2 * window_samples_;
         }
-        return samples_for_noise(noise_g, options_.noise_target_g, options_.noise_sigmas,
-                                 2 * window_samples_, options_.max_samples);
+        // At 800 Hz with LNOISE a sample's noise is 99 ug/sqrt(Hz) x sqrt(400 Hz) = 1.98 mg.
+        // The 10-bit part's 3.9 mg count adds a twelfth of a count squared, 1.27 mg^2 to the
+        // noise's 3.92: the noise dithers it (1.98 mg is half a count), so each sample's
+        // rounding is independent of the last and does average out, but as variance the
+        // 0.2 mg target pays for: 1.32 times the 12-bit part's samples, 1.46 s. A lower rate
+        // with more oversampling would not help: less noise per sample, fewer samples, and
+        // under half a count the dither stops and the mean sticks to a count (up to 3.9 mg
+        // off) however long it averages. So the fastest rate stays, and what the rounding
+        // alone asks for on top of the noise is held to the budget: 1000 samples, 3 sigma of
+        // 0.216 mg instead of 0.200 on a typical 8453, which the rounding to 1.953 mg
+        // registers feels only when the offset sits within 0.016 mg of a rounding edge. A
+        // part whose own noise asks for more still gets it.
+        const auto sized = [&](double sigma_g) {
+            return samples_for_noise(sigma_g, options_.noise_target_g, options_.noise_sigmas,
+                                     2 * window_samples_, options_.max_samples);
+        };
+        const double quantum_g = 1.0 / counts_per_g_;
+        const double rounding_variance = quantum_g * quantum_g / 12.0;
+        const double own_noise_g = std::sqrt(std::max(0.0, noise_g * noise_g - rounding_variance));
+        const auto budget = static_cast<std::size_t>(
+            odr_hz_ * std::chrono::duration<double>(options_.pose_budget).count());
+        return std::min(sized(noise_g), std::max(budget, sized(own_noise_g)));
     }
 
     // The check after a write need only resolve a quarter of a register LSB.

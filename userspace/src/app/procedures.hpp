@@ -38,6 +38,9 @@ struct ProcedureOptions {
     double noise_target_g = 0.0002;
     double noise_sigmas = 3.0;
     std::size_t max_samples = 20000;
+    // What the output's rounding asks for on top of the noise (the 10-bit part's 3.9 mg
+    // count) is held to this much device time per pose; AN4069 waits 1.3 s.
+    std::chrono::milliseconds pose_budget{1250};
 };
 
 struct ProcedureEnv {
