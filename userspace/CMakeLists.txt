@@ -34,6 +34,7 @@ add_library(accelcal_core STATIC
   lib/src/stillness.cpp
   lib/src/solvers.cpp
   lib/src/offset_estimate.cpp
+  lib/src/flip.cpp
   lib/src/limits.cpp
   lib/src/record.cpp
   lib/src/store_format.cpp)
@@ -75,6 +76,7 @@ if(ACCELCAL_UNIT_TESTS)
     tests/test_conversions.cpp
     tests/test_solvers.cpp
     tests/test_offset_estimate.cpp
+    tests/test_flip.cpp
     tests/test_stillness.cpp
     tests/test_limits_record.cpp
     tests/test_store.cpp

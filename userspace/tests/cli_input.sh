@@ -12,7 +12,7 @@
 set -u
 
 cal=$1
-plan=52
+plan=55
 count=0
 failed=0
 work=$(mktemp -d)
@@ -190,6 +190,9 @@ expect "no command: exit 2" 2 'subcommand is required' "${nowhere[@]}"
 expect "unknown global option: exit 2, names it" 2 '--frob' "${nowhere[@]}" --frob flat
 expect "unknown flat option: exit 2, names it" 2 '--frob' "${nowhere[@]}" flat --frob
 expect "six --method best: exit 2" 2 '--method' "${nowhere[@]}" six --method best
+expect "flat --pose without --flip: exit 2" 2 '--pose requires --flip' "${nowhere[@]}" flat --pose 1
+expect "flat --flip --pose 3: exit 2" 2 '--pose: 3 not in' "${nowhere[@]}" flat --flip --pose 3
+expect "flat --flip --clear --pose 2: exit 2" 2 'excludes' "${nowhere[@]}" flat --flip --clear --pose 2
 expect "flat --face +Q: exit 2 before the device" 2 '--face \+Q' "${nowhere[@]}" flat --face +Q
 expect "six --face +Q: exit 2 before the device" 2 '--face \+Q' "${nowhere[@]}" six --face +Q
 

@@ -46,6 +46,26 @@ TEST_CASE("limit checks pass and fail", "[limits]") {
     CHECK_FALSE(checks[3].pass);
 }
 
+TEST_CASE("flat's horizontal offset and flip's tilt have limits of their own", "[limits]") {
+    auto limits = parse_limits(R"({"horizontal_offset_mg": 30, "tilt_deg": 0.2})");
+    REQUIRE(limits.ok());
+    Measurements m;
+    m.horizontal_offset_g = 0.031;
+    m.tilt_deg = 0.15;
+    auto checks = check_limits(m, *limits);
+    REQUIRE(checks.size() == 4);
+    CHECK(checks[2].name == "horizontal_offset_mg");
+    CHECK(checks[2].value == Catch::Approx(31.0));
+    CHECK_FALSE(checks[2].pass);
+    CHECK(checks[3].name == "tilt_deg");
+    CHECK(checks[3].pass);
+    m.tilt_deg = 0.3;
+    CHECK_FALSE(check_limits(m, *limits)[3].pass);
+    // Off unless asked: the register's reach, and a tilt no flat table has.
+    CHECK(Limits{}.max_horizontal_offset_mg == 250.0);
+    CHECK_FALSE(parse_limits(R"({"tilt_deg": 0})").ok());
+}
+
 TEST_CASE("a record renders as JSON and as a table", "[record]") {
     CalibrationRecord r;
     r.procedure = "flat";

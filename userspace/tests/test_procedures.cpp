@@ -651,3 +651,116 @@ TEST_CASE("waiting messages name the wait and the time left, at most twice a sec
     }
     CHECK(feedback.statuses.back().find("(5 s left): moving") != std::string::npos);
 }
+
+namespace {
+
+// A typical board on a table tilted 0.3 degrees about Y; `turned`: rotated 180 degrees
+// about the vertical, which reverses the tilt in the board's axes.
+void typical_board_on_tilted_table(FakeDevice& device, bool turned) {
+    device.physics.bias_g = {0.027, -0.018, 0.012};
+    device.physics.gain = {1.012, 0.991, 1.015};
+    device.physics.cross = {Vec3{0.0, 0.003, 0.004}, Vec3{-0.002, 0.0, -0.005},
+                            Vec3{0.001, 0.002, 0.0}};
+    device.physics.gravity_g = {turned ? -0.005236 : 0.005236, 0.0, 0.999986};
+}
+
+// The reading of the board lying exactly level, less (0, 0, 1 g), as the registers leave it.
+Vec3 level_error(FakeDevice& device) {
+    Vec3 out = device.true_offset_g();
+    out[0] += device.physics.cross[0][2];
+    out[1] += device.physics.cross[1][2];
+    out[2] += device.physics.gain[2] - 1.0;
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("flat --flip in fixture mode cancels the table's tilt", "[procedures][flip]") {
+    Bench bench(14, 41);
+    typical_board_on_tilted_table(bench.device, false);
+    auto first = run_flat_flip_pose(bench.env(), bench.options, 1, std::nullopt, bench.persist);
+    REQUIRE(first.ok());
+    CHECK_FALSE(first->complete);
+    CHECK(first->record.pass);
+    CHECK(bench.device.calibbias_history.empty());
+    CHECK(bench.persisted == 0);
+    typical_board_on_tilted_table(bench.device, true);
+    auto second = run_flat_flip_pose(bench.env(), bench.options, 2, first->state, bench.persist);
+    REQUIRE(second.ok());
+    CHECK(second->complete);
+    CHECK(second->record.pass);
+    CHECK(bench.persisted == 1);
+    CHECK(max_abs_mg(level_error(bench.device)) <= 1.25);
+    REQUIRE(second->record.flip.has_value());
+    CHECK(second->record.flip->tilt_deg == Catch::Approx(0.30).margin(0.03));
+}
+
+TEST_CASE("flat on the same tilted table takes the tilt as offset", "[procedures][flip]") {
+    Bench bench(14, 42);
+    typical_board_on_tilted_table(bench.device, false);
+    auto record = run_flat(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    // 5.3 mg of tilt, and up to half a register LSB of rounding.
+    CHECK(std::fabs(level_error(bench.device)[0]) * 1e3 == Catch::Approx(5.3).margin(1.0));
+    // What it took as offset on X: the bias, the cross-axis term of Z's g and the tilt.
+    REQUIRE(record->flat_face.has_value());
+    CHECK(record->part_offset_g[0] * 1e3 == Catch::Approx(27.0 + 4.0 + 5.3).margin(0.3));
+}
+
+TEST_CASE("flat --flip in operator mode waits for the turn", "[procedures][flip]") {
+    Bench bench(12, 43);
+    typical_board_on_tilted_table(bench.device, false);
+    int prompts = 0;
+    auto record = run_flat_flip(bench.env(), bench.options, bench.persist, [&]() -> Result<void> {
+        ++prompts;
+        typical_board_on_tilted_table(bench.device, true);
+        return success();
+    });
+    REQUIRE(record.ok());
+    CHECK(prompts == 1);
+    CHECK(record->pass);
+    CHECK(max_abs_mg(level_error(bench.device)) <= 1.25);
+}
+
+TEST_CASE("flat --flip cancelled at the prompt leaves the board as found",
+          "[procedures][flip][rollback]") {
+    Bench bench(14, 44);
+    typical_board_on_tilted_table(bench.device, false);
+    REQUIRE(bench.device.set_calibbias(Axis::x, 7).ok());
+    bench.device.calibbias_history.clear();
+    auto record = run_flat_flip(bench.env(), bench.options, bench.persist, []() -> Result<void> {
+        return make_error(ErrorKind::procedure, "cancelled: the input ended");
+    });
+    REQUIRE_FALSE(record.ok());
+    CHECK(record.error().message.find("cancelled") != std::string::npos);
+    CHECK(bench.device.calibbias_history.empty());
+    CHECK(*bench.device.calibbias() == Triple{7, 0, 0});
+    CHECK(bench.persisted == 0);
+}
+
+TEST_CASE("flat --flip refuses a pose 2 without pose 1, a turned face and a leaning table",
+          "[procedures][flip]") {
+    Bench bench(14, 45);
+    typical_board_on_tilted_table(bench.device, true);
+    auto orphan = run_flat_flip_pose(bench.env(), bench.options, 2, std::nullopt, bench.persist);
+    REQUIRE_FALSE(orphan.ok());
+    CHECK(orphan.error().kind == ErrorKind::usage);
+
+    typical_board_on_tilted_table(bench.device, false);
+    auto first = run_flat_flip_pose(bench.env(), bench.options, 1, std::nullopt, bench.persist);
+    REQUIRE(first.ok());
+    bench.device.physics.gravity_g = {0.0, 0.0, -1.0};
+    auto turned = run_flat_flip_pose(bench.env(), bench.options, 2, first->state, bench.persist);
+    REQUIRE_FALSE(turned.ok());
+    CHECK(turned.error().message.find("wrong face for pose 2") != std::string::npos);
+
+    // Over the tilt limit: a measured failure, and nothing written.
+    typical_board_on_tilted_table(bench.device, true);
+    bench.options.limits.max_tilt_deg = 0.1;
+    auto leaning = run_flat_flip_pose(bench.env(), bench.options, 2, first->state, bench.persist);
+    REQUIRE(leaning.ok());
+    CHECK_FALSE(leaning->record.pass);
+    CHECK(leaning->record.failure.find("leans") != std::string::npos);
+    CHECK(bench.device.calibbias_history.empty());
+    CHECK(bench.persisted == 0);
+}

@@ -104,6 +104,19 @@ TEST_CASE("six-position state round trip", "[store]") {
     CHECK_FALSE(decode_six_state(encode_calibration(sample_calibration()), "label-imu0").ok());
 }
 
+TEST_CASE("flip's pose 1 and six's faces never read each other's file", "[store]") {
+    SixPositionState s;
+    s.store_key = "i2c-3-0x1c";
+    s.counts_per_g = 4096;
+    s.part_reading_g[face_index({Axis::z, +1})] = Vec3{0.03, -0.01, 1.01};
+    const std::string flip_text = encode_six_state(s, PoseStateKind::flip);
+    auto back = decode_six_state(flip_text, "i2c-3-0x1c", PoseStateKind::flip);
+    REQUIRE(back.ok());
+    CHECK(back->part_reading_g[face_index({Axis::z, +1})].has_value());
+    CHECK_FALSE(decode_six_state(flip_text, "i2c-3-0x1c").ok());
+    CHECK_FALSE(decode_six_state(encode_six_state(s), "i2c-3-0x1c", PoseStateKind::flip).ok());
+}
+
 TEST_CASE("store file names are safe", "[store]") {
     CHECK(store_file_stem("i2c-3/0x1c") == "i2c-3_0x1c");
     CHECK(store_file_stem("../etc") == "_.._etc");

@@ -26,6 +26,10 @@ Result<Limits> parse_limits(std::string_view json_text) {
             target = &limits.max_noise_mg;
         } else if (key == "residual_mg") {
             target = &limits.max_residual_mg;
+        } else if (key == "horizontal_offset_mg") {
+            target = &limits.max_horizontal_offset_mg;
+        } else if (key == "tilt_deg") {
+            target = &limits.max_tilt_deg;
         } else {
             return make_error(ErrorKind::usage, fmt::format("limits: unknown key \"{}\"", key));
         }
@@ -58,6 +62,13 @@ std::vector<LimitCheck> check_limits(const Measurements& measured, const Limits&
     if (measured.residual_g) {
         checks.push_back(
             make_check("residual_mg", max_abs(*measured.residual_g) * 1e3, limits.max_residual_mg));
+    }
+    if (measured.horizontal_offset_g) {
+        checks.push_back(make_check("horizontal_offset_mg", *measured.horizontal_offset_g * 1e3,
+                                    limits.max_horizontal_offset_mg));
+    }
+    if (measured.tilt_deg) {
+        checks.push_back(make_check("tilt_deg", *measured.tilt_deg, limits.max_tilt_deg));
     }
     if (measured.sensitivity) {
         const Vec3& s = *measured.sensitivity;

@@ -19,6 +19,28 @@ nlohmann::json triple_json(const Triple& t) {
     return nlohmann::json::array({t[0], t[1], t[2]});
 }
 
+// The two axes other than the face's, by letter: {"X": ..., "Y": ...} with +Z up.
+nlohmann::json horizontal_json(const Vec3& v, const Face& face, double scale) {
+    nlohmann::json out = nlohmann::json::object();
+    for (Axis axis : all_axes) {
+        if (axis != face.axis) {
+            out[std::string(1, axis_letter(axis))] = v[index(axis)] * scale;
+        }
+    }
+    return out;
+}
+
+std::string horizontal_text(const Vec3& v, const Face& face, double scale, const char* unit) {
+    std::string out;
+    for (Axis axis : all_axes) {
+        if (axis != face.axis) {
+            out += fmt::format("{}{} {:+.3f} {}", out.empty() ? "" : ", ", axis_letter(axis),
+                               v[index(axis)] * scale, unit);
+        }
+    }
+    return out;
+}
+
 }  // namespace
 
 nlohmann::json to_json(const DeviceInfo& device) {
@@ -78,6 +100,14 @@ nlohmann::json to_json(const CalibrationRecord& r, std::string_view command) {
                                 {"residual_max_mg", r.lsq->residual_max_g * 1e3},
                                 {"orientations", r.lsq->orientations}};
     }
+    if (r.flat_face) {
+        doc["horizontal_offset_mg"] = horizontal_json(r.part_offset_g, *r.flat_face, 1e3);
+    }
+    if (r.flip && r.flat_face) {
+        doc["table_tilt"] = {{"mg", horizontal_json(r.flip->tilt_g, *r.flat_face, 1e3)},
+                             {"deg", horizontal_json(r.flip->tilt_axis_deg, *r.flat_face, 1.0)},
+                             {"total_deg", r.flip->tilt_deg}};
+    }
     nlohmann::json faces = nlohmann::json::array();
     for (const FaceAverage& f : r.faces) {
         faces.push_back({{"face", f.face},
@@ -121,8 +151,8 @@ std::string render_table(const CalibrationRecord& r) {
     for (const FaceAverage& f : r.faces) {
         row_d(fmt::format("face {} average g", f.face), f.mean_g, "{:>12.5f}");
     }
-    if (r.procedure == "six --face") {
-        // One face of six: there is no offset yet, only what was measured.
+    if (r.procedure == "six --face" || r.procedure == "flat --flip --pose 1") {
+        // One face of six, or flip's first pose: no offset yet, only what was measured.
         row_d("noise mg (1 sigma)", 1e3 * r.noise_g, "{:>12.3f}");
         line(fmt::format("samples per face: {}", r.samples_per_face));
         for (const std::string& note : r.notes) {
@@ -161,6 +191,16 @@ std::string render_table(const CalibrationRecord& r) {
         line(fmt::format("{:<24}{:>12.3f} mg rms, {:.3f} mg max over {} orientations",
                          "lsq residual", r.lsq->residual_rms_g * 1e3, r.lsq->residual_max_g * 1e3,
                          r.lsq->orientations));
+    }
+    if (r.flat_face) {
+        line("taken as offset on the horizontal axes: " +
+             horizontal_text(r.part_offset_g, *r.flat_face, 1e3, "mg"));
+    }
+    if (r.flip && r.flat_face) {
+        line(fmt::format("table tilt (cancelled): {} ({}), {:.3f} deg in all",
+                         horizontal_text(r.flip->tilt_g, *r.flat_face, 1e3, "mg"),
+                         horizontal_text(r.flip->tilt_axis_deg, *r.flat_face, 1.0, "deg"),
+                         r.flip->tilt_deg));
     }
     line(fmt::format("samples per face: {}", r.samples_per_face));
     for (const std::string& note : r.notes) {

@@ -13,7 +13,12 @@ namespace {
 
 constexpr const char* calibration_format = "iio-accel-cal/calibration";
 constexpr const char* six_state_format = "iio-accel-cal/six-state";
+constexpr const char* flip_state_format = "iio-accel-cal/flip-state";
 constexpr const char* unfinished_run_format = "iio-accel-cal/unfinished-run";
+
+const char* pose_state_format(PoseStateKind kind) {
+    return kind == PoseStateKind::flip ? flip_state_format : six_state_format;
+}
 
 std::string fnv1a_hex(const std::string& text) {
     std::uint64_t hash = 0xcbf29ce484222325ULL;
@@ -152,7 +157,7 @@ Result<StoredCalibration> decode_calibration(std::string_view text, std::string_
     return c;
 }
 
-std::string encode_six_state(const SixPositionState& s) {
+std::string encode_six_state(const SixPositionState& s, PoseStateKind kind) {
     nlohmann::json faces = nlohmann::json::object();
     for (const Face& face : all_faces) {
         const std::size_t i = face_index(face);
@@ -171,11 +176,12 @@ std::string encode_six_state(const SixPositionState& s) {
         {"as_found_lsb", {s.as_found_lsb[0], s.as_found_lsb[1], s.as_found_lsb[2]}},
         {"counts_per_g", s.counts_per_g},
         {"faces", faces}};
-    return wrap(six_state_format, payload);
+    return wrap(pose_state_format(kind), payload);
 }
 
-Result<SixPositionState> decode_six_state(std::string_view text, std::string_view expected_key) {
-    auto payload = unwrap(text, six_state_format, expected_key);
+Result<SixPositionState> decode_six_state(std::string_view text, std::string_view expected_key,
+                                          PoseStateKind kind) {
+    auto payload = unwrap(text, pose_state_format(kind), expected_key);
     if (!payload) {
         return payload.error();
     }

@@ -1,5 +1,6 @@
 #include "app/cli.hpp"
 
+#include <poll.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -55,6 +56,9 @@ constexpr double max_odr_hz = 800.0;
 
 struct CommandOptions {
     std::string face = "+Z";
+    bool flip = false;
+    int flip_pose = 0;  // 0: operator mode
+    bool flip_clear = false;
     std::string six_face;
     bool six_clear = false;
     std::string method = "mean4";
@@ -173,6 +177,38 @@ class TerminalFeedback : public Feedback {
     bool tty_;
     bool in_progress_ = false;
 };
+
+// The operator's Enter between flip's poses: one line on stdin. Polled, so that Ctrl-C
+// (which only raises the cancel flag) ends the wait too; the end of the input is a cancel,
+// as a station whose operator closed the terminal cannot turn the board either.
+Result<void> wait_for_line(const CancelToken& cancel) {
+    while (true) {
+        if (cancel.cancelled()) {
+            return make_error(ErrorKind::procedure, "interrupted at the prompt");
+        }
+        pollfd input{STDIN_FILENO, POLLIN, 0};
+        const int ready = ::poll(&input, 1, 200);
+        if (ready < 0 && errno != EINTR) {
+            return make_error(ErrorKind::procedure, fmt::format("reading the operator's Enter: {}",
+                                                                std::strerror(errno)));
+        }
+        if (ready <= 0) {
+            continue;
+        }
+        char c = 0;
+        const ssize_t got = ::read(STDIN_FILENO, &c, 1);
+        if (got < 0 && errno == EINTR) {
+            continue;
+        }
+        if (got <= 0) {
+            return make_error(ErrorKind::procedure,
+                              "cancelled: the input ended before the board was turned");
+        }
+        if (c == '\n') {
+            return success();
+        }
+    }
+}
 
 // Where results go: a table or JSON on stdout, errors on stderr, and a line each in the
 // --log file. A document the log did not take fails the run with exit 5 whatever it says:
@@ -311,7 +347,10 @@ class Command {
             return report_error(saved.error());
         }
         if (name == "six" && options.six_clear) {
-            return clear_six_state();
+            return clear_pose_state(PoseStateKind::six);
+        }
+        if (name == "flat" && options.flip_clear) {
+            return clear_pose_state(PoseStateKind::flip);
         }
         auto journal = RunJournal::begin(store_, *device_, name, procedure_options->timestamp);
         if (!journal) {
@@ -331,6 +370,9 @@ class Command {
         TerminalFeedback feedback;
         const ProcedureEnv env{*device_, feedback, cancel_};
         const Persist persist = [this](const CalibrationRecord& record) { return save(record); };
+        if (name == "flat" && options.flip) {
+            return flip(env, procedure_options, options, persist);
+        }
         if (name == "flat") {
             return finish(run_flat(env, procedure_options, persist));
         }
@@ -350,11 +392,12 @@ class Command {
         return report_error(make_error(ErrorKind::usage, "no command given; see --help"));
     }
 
-    int clear_six_state() {
-        if (auto r = store_.clear_six_state(info_.store_key); !r) {
+    int clear_pose_state(PoseStateKind kind) {
+        if (auto r = store_.clear_six_state(info_.store_key, kind); !r) {
             return report_error(r.error());
         }
-        std::cerr << "six-position state discarded for " << info_.store_key << std::endl;
+        std::cerr << (kind == PoseStateKind::flip ? "flat --flip pose 1" : "six-position state")
+                  << " discarded for " << info_.store_key << std::endl;
         return exit_pass;
     }
 
@@ -433,7 +476,28 @@ class Command {
                 make_error(ErrorKind::usage,
                            fmt::format("--face {}: use +X -X +Y -Y +Z or -Z", options.six_face)));
         }
-        auto state = store_.load_six_state(info_.store_key);
+        return fixture_step(PoseStateKind::six, [&](std::optional<SixPositionState> state) {
+            return run_six_fixture(env, p, *face, std::move(state), persist);
+        });
+    }
+
+    int flip(const ProcedureEnv& env, const ProcedureOptions& p, const CommandOptions& options,
+             const Persist& persist) {
+        if (options.flip_pose == 0) {
+            return finish(
+                run_flat_flip(env, p, persist, [this] { return wait_for_line(cancel_); }));
+        }
+        return fixture_step(PoseStateKind::flip, [&](std::optional<SixPositionState> state) {
+            return run_flat_flip_pose(env, p, options.flip_pose, std::move(state), persist);
+        });
+    }
+
+    // One call of a fixture-mode procedure: the poses kept so far, if they are this board's,
+    // in; the state out, kept until the step that completes removes it.
+    int fixture_step(
+        PoseStateKind kind,
+        const std::function<Result<FixtureStep>(std::optional<SixPositionState>)>& step_with) {
+        auto state = store_.load_six_state(info_.store_key, kind);
         if (!state) {
             return report_error(state.error());
         }
@@ -441,23 +505,27 @@ class Command {
             (**state).serial != global_.serial) {
             return report_error(make_error(
                 ErrorKind::usage,
-                fmt::format("the six-position faces measured so far are board {}'s, not {}'s: "
-                            "finish that board or discard them with `six --clear`",
-                            (**state).serial, global_.serial)));
+                kind == PoseStateKind::flip
+                    ? fmt::format("the kept pose 1 is board {}'s, not {}'s: finish that board "
+                                  "or discard it with `flat --flip --clear`",
+                                  (**state).serial, global_.serial)
+                    : fmt::format("the six-position faces measured so far are board {}'s, not "
+                                  "{}'s: finish that board or discard them with `six --clear`",
+                                  (**state).serial, global_.serial)));
         }
-        auto step = run_six_fixture(env, p, *face, *state, persist);
+        auto step = step_with(*state);
         if (!step) {
             return report_error(step.error());
         }
         if (step->complete) {
-            if (auto r = store_.clear_six_state(info_.store_key); !r) {
+            if (auto r = store_.clear_six_state(info_.store_key, kind); !r) {
                 return report_error(r.error());
             }
         } else {
             if (!global_.serial.empty()) {
                 step->state.serial = global_.serial;
             }
-            if (auto r = store_.save_six_state(step->state); !r) {
+            if (auto r = store_.save_six_state(step->state, kind); !r) {
                 return report_error(r.error());
             }
         }
@@ -677,6 +745,14 @@ class Command {
 // does, in one spelling whatever the order given, so a log can be grouped by it. Global
 // options (--odr, --samples, ...) are not in it.
 std::string command_text(const std::string& name, const CommandOptions& options) {
+    if (name == "flat" && options.flip_clear) {
+        return "flat --flip --clear";
+    }
+    if (name == "flat" && options.flip) {
+        return options.flip_pose == 0 ? "flat --flip --face " + options.face
+                                      : fmt::format("flat --flip --pose {} --face {}",
+                                                    options.flip_pose, options.face);
+    }
     if (name == "flat") {
         return "flat --face " + options.face;
     }
@@ -747,6 +823,17 @@ int run_cli(int argc, char** argv, const CancelToken& cancel) {
         "offsets rounded to nearest, checks the write and refines once");
     flat->add_option("--face", options.face, "face that is up: +X -X +Y -Y +Z -Z")
         ->capture_default_str();
+    auto* flip = flat->add_flag(
+        "--flip", options.flip,
+        "two poses, the second turned 180 degrees about the vertical axis, so the table's "
+        "tilt cancels; prompts on stderr and reads a line on stdin between them");
+    flat->add_option("--pose", options.flip_pose,
+                     "fixture mode of --flip: measure pose 1 and keep it, or pose 2 and finish")
+        ->check(CLI::IsMember({1, 2}))
+        ->needs(flip);
+    flat->add_flag("--clear", options.flip_clear, "discard a kept --flip pose 1")
+        ->needs(flip)
+        ->excludes("--pose");
     auto* six = app.add_subcommand(
         "six",
         "six-position method: without --face, prompts for each face and waits for it; with "

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "accelcal/conversions.hpp"
+#include "accelcal/flip.hpp"
 #include "accelcal/offset_estimate.hpp"
 #include "accelcal/solvers.hpp"
 #include "app/safety.hpp"
@@ -21,6 +22,17 @@ constexpr double refine_threshold_g = 0.5 / off_lsb_per_g;
 
 double max_abs(const Vec3& v) {
     return std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])});
+}
+
+// The largest of the axes other than the face's: what flat takes as offset from a table.
+double horizontal_of(const Vec3& v, const Face& face) {
+    double out = 0.0;
+    for (Axis axis : all_axes) {
+        if (axis != face.axis) {
+            out = std::max(out, std::fabs(v[index(axis)]));
+        }
+    }
+    return out;
 }
 
 std::string face_list(const std::vector<Face>& faces) {
@@ -107,6 +119,19 @@ class Session {
     }
 
     Result<void> write(const Triple& lsb) { return calibbias_.write(lsb); }
+
+    // Writes the registers that null `as_found_offset_g`, an offset measured with the
+    // as-found registers in, and returns them.
+    Result<Triple> write_nulling(const Vec3& as_found_offset_g) {
+        auto target = registers_nulling(as_found_offset_g, as_found());
+        if (!target) {
+            return target.error();
+        }
+        if (auto written = write(*target); !written) {
+            return written.error();
+        }
+        return target;
+    }
 
     // Restores everything the procedure changed and returns `error` with how that went.
     Error fail(Error error) {
@@ -304,6 +329,25 @@ Result<CalibrationRecord> conclude(Session& session, const Persist& persist,
     return record;
 }
 
+// A fixture call that keeps what it measured for a later one and writes nothing: only the
+// noise can fail it.
+Result<CalibrationRecord> conclude_kept_step(Session& session, const Limits& limits,
+                                             CalibrationRecord record, std::string note) {
+    record.notes = session.final_notes();
+    record.device_time_s = session.device_time_s();
+    record.notes.push_back(std::move(note));
+    record.checks =
+        check_limits(Measurements{{}, record.noise_g, std::nullopt, std::nullopt}, limits);
+    record.pass = all_pass(record.checks);
+    if (!record.pass) {
+        record.failure = failed_checks(record.checks);
+    }
+    if (auto done = session.complete(); !done) {
+        return done.error();
+    }
+    return record;
+}
+
 // How the reading after a write is checked against what the registers should give.
 struct WriteCheck {
     const SamplingContext& ctx;
@@ -434,6 +478,9 @@ Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const Procedure
     record.noise_g = as_found->stddev();
     record.as_found_offset_g = flat_offset(as_found->mean(), face);
     record.part_offset_g = remove_register_offset(record.as_found_offset_g, session.as_found());
+    if (kind == FlatKind::flat) {
+        record.flat_face = face;
+    }
     // A zero pose past the register is the pose's fault, not the board's: refused (exit 4),
     // as the offset limit does not apply to it either.
     if (auto defect =
@@ -453,12 +500,9 @@ Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const Procedure
     }
     record.checks.clear();
 
-    auto target = registers_nulling(record.as_found_offset_g, session.as_found());
+    auto target = session.write_nulling(record.as_found_offset_g);
     if (!target) {
         return session.fail(target.error());
-    }
-    if (auto written = session.write(*target); !written) {
-        return session.fail(written.error());
     }
     OffsetEstimate estimate(record.as_found_offset_g, session.as_found(), as_found->count());
     const WriteCheck check{ctx, face, std::nullopt, pose->noise_g, check_samples, samples};
@@ -502,6 +546,8 @@ Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const Procedure
     if (kind == FlatKind::zero) {
         // A deliberate tilt is not a board defect: the offset limit does not apply.
         measured.offset_g = {0.0, 0.0, 0.0};
+    } else {
+        measured.horizontal_offset_g = horizontal_of(record.part_offset_g, face);
     }
     record.checks = check_limits(measured, options.limits);
     return conclude(session, persist, std::move(record));
@@ -609,6 +655,135 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
     record.residual_g = residual;
     record.checks = check_limits(
         Measurements{part_offset, record.noise_g, residual, solution->sensitivity}, options.limits);
+    return conclude(session, persist, std::move(record));
+}
+
+// One pose of flat --flip, measured: the part's reading, its noise and sample count.
+struct MeasuredPose {
+    FlipPose pose;
+    SampleStats stats;
+    double noise_floor_g = 0.0;
+};
+
+// Waits for the board to lie still with the flat face up and averages half of what
+// one-pose flat takes: the mean of the two poses then holds as many samples as flat's one.
+Result<MeasuredPose> measure_flip_pose(const ProcedureOptions& options, Session& session,
+                                       int number) {
+    const SamplingContext ctx = session.sampling();
+    auto pose = wait_until_still(ctx, any_still_pose());
+    if (!pose) {
+        return pose.error();
+    }
+    const std::optional<Face> up = dominant_face(pose->mean_g);
+    if (!up || *up != options.face) {
+        return make_error(
+            ErrorKind::procedure,
+            fmt::format("wrong face for pose {}: {} is up, expected {}", number,
+                        up ? up->name() : std::string("no face"), options.face.name()));
+    }
+    note_quantisation(session, pose->noise_g);
+    const std::size_t samples = (session.samples_for(pose->noise_g) + 1) / 2;
+    auto stats = measure(ctx, samples, fmt::format("averaging pose {}", number), pose->settled);
+    if (!stats) {
+        return stats.error();
+    }
+    MeasuredPose out;
+    out.pose = FlipPose{*up, remove_register_offset(stats->mean(), session.as_found())};
+    out.stats = *stats;
+    out.noise_floor_g = pose->noise_g;
+    return out;
+}
+
+void keep_pose(SixPositionState& state, const MeasuredPose& measured) {
+    const std::size_t i = face_index(measured.pose.face);
+    state.part_reading_g[i] = measured.pose.part_reading_g;
+    state.noise_g[i] = measured.stats.stddev();
+    state.samples[i] = measured.stats.count();
+}
+
+// The face whose slot holds the kept pose 1, if any.
+std::optional<Face> kept_face(const SixPositionState& state) {
+    for (const Face& face : all_faces) {
+        if (state.part_reading_g[face_index(face)]) {
+            return face;
+        }
+    }
+    return std::nullopt;
+}
+
+// Both poses measured, the board in pose 2: solve, write, check on pose 2, conclude.
+Result<CalibrationRecord> finish_flip(const ProcedureOptions& options, const Persist& persist,
+                                      Session& session, const std::optional<FlipPose>& pose1,
+                                      const Vec3& pose1_noise, std::size_t pose1_samples,
+                                      const MeasuredPose& pose2, CalibrationRecord record) {
+    const SamplingContext ctx = session.sampling();
+    auto solution = solve_flip(pose1, pose2.pose);
+    if (!solution) {
+        return session.fail(solution.error());
+    }
+    const Face face = pose2.pose.face;
+    record.flat_face = face;
+    record.flip = *solution;
+    record.part_offset_g = solution->part_offset_g;
+    record.as_found_offset_g = solution->part_offset_g;
+    for (std::size_t i = 0; i < 3; ++i) {
+        record.as_found_offset_g[i] += session.as_found()[i] / off_lsb_per_g;
+        record.noise_g[i] = std::max(pose1_noise[i], pose2.stats.stddev()[i]);
+    }
+    const std::size_t samples = pose1_samples + pose2.stats.count();
+    session.notes().push_back(fmt::format(
+        "offsets from the mean of two poses turned 180 degrees about the vertical: the table's "
+        "tilt cancels; cross-axis coupling and {}'s gain error stay in, as in flat",
+        axis_letter(face.axis)));
+    Measurements measured{record.part_offset_g,
+                          record.noise_g,
+                          std::nullopt,
+                          std::nullopt,
+                          horizontal_of(record.part_offset_g, face),
+                          solution->tilt_deg};
+    if (auto defect = defect_before_write(
+            measured, correction_nulling(record.as_found_offset_g, session.as_found()), true,
+            options.limits, record.checks)) {
+        record.failure = *defect;
+        return conclude(session, persist, std::move(record));
+    }
+    // A table leaning more than the line allows is the station's fault: nothing is written.
+    if (solution->tilt_deg > options.limits.max_tilt_deg) {
+        record.failure =
+            fmt::format("the table leans {:.3f} degrees, over the limit {:.3f}: level the fixture",
+                        solution->tilt_deg, options.limits.max_tilt_deg);
+        return conclude(session, persist, std::move(record));
+    }
+    record.checks.clear();
+    auto target = session.write_nulling(record.as_found_offset_g);
+    if (!target) {
+        return session.fail(target.error());
+    }
+    // Pose 2's reading, tilt and all, is predicted from its own average: only the
+    // correction written changes it.
+    OffsetEstimate estimate(record.as_found_offset_g, session.as_found(), samples);
+    const double noise_g = std::max(pose2.noise_floor_g, max_abs(pose1_noise));
+    const WriteCheck check{ctx,
+                           face,
+                           flip_expected_g(*solution, pose2.pose),
+                           noise_g,
+                           session.check_samples_for(noise_g, pose2.stats.count()),
+                           pose2.stats.count()};
+    auto after = check_write(check, *target, estimate, session.notes());
+    if (!after) {
+        return session.fail(after.error());
+    }
+    if (dominant_face(after->mean()) != face) {
+        return session.fail(make_error(
+            ErrorKind::procedure,
+            fmt::format("the board left face {} while the write was checked", face.name())));
+    }
+    record.faces.push_back(face_average(face, *after));
+    record.faces.back().face += " pose 2 (after the write)";
+    record.as_left_lsb = *target;
+    record.residual_g = estimate.residual_with(*target);
+    measured.residual_g = record.residual_g;
+    record.checks = check_limits(measured, options.limits);
     return conclude(session, persist, std::move(record));
 }
 
@@ -807,25 +982,127 @@ Result<FixtureStep> run_six_fixture(const ProcedureEnv& env, const ProcedureOpti
     if (!remaining.empty()) {
         record.procedure = "six --face";
         record.noise_g = stats->stddev();
-        record.notes = session.final_notes();
-        record.device_time_s = session.device_time_s();
-        record.notes.push_back(
+        auto kept = conclude_kept_step(
+            session, options.limits, std::move(record),
             fmt::format("face {} recorded; remaining: {}", face.name(), face_list(remaining)));
-        record.checks = check_limits(Measurements{{}, record.noise_g, std::nullopt, std::nullopt},
-                                     options.limits);
-        record.pass = all_pass(record.checks);
-        if (!record.pass) {
-            record.failure = failed_checks(record.checks);
+        if (!kept) {
+            return kept.error();
         }
-        if (auto done = session.complete(); !done) {
-            return done.error();
-        }
-        step.record = std::move(record);
+        step.record = std::move(kept).value();
         return step;
     }
     // The first call's registers are the as-found values of the whole procedure.
     record.as_found_lsb = state->as_found_lsb;
     auto finished = finish_six(env, options, persist, session, progress, face, std::move(record));
+    if (!finished) {
+        return finished.error();
+    }
+    step.record = std::move(finished).value();
+    step.complete = true;
+    return step;
+}
+
+Result<CalibrationRecord> run_flat_flip(const ProcedureEnv& env, const ProcedureOptions& options,
+                                        const Persist& persist, const AwaitOperator& turned) {
+    auto begun = Session::begin(env, options);
+    if (!begun) {
+        return begun.error();
+    }
+    Session& session = *begun;
+    CalibrationRecord record = session.new_record("flat --flip");
+    env.feedback.status(
+        fmt::format("lay the board flat with {} up: pose 1 of 2", options.face.name()));
+    auto pose1 = measure_flip_pose(options, session, 1);
+    if (!pose1) {
+        return session.fail(pose1.error());
+    }
+    record.faces.push_back(face_average(pose1->pose.face, pose1->stats));
+    record.faces.back().face += " pose 1";
+    env.feedback.prompt(fmt::format(
+        "pose 1 measured; turn the board 180 degrees about the vertical axis, {} still up, "
+        "and press Enter",
+        options.face.name()));
+    if (auto go = turned(); !go) {
+        return session.fail(go.error());
+    }
+    auto pose2 = measure_flip_pose(options, session, 2);
+    if (!pose2) {
+        return session.fail(pose2.error());
+    }
+    record.samples_per_face = pose2->stats.count();
+    record.faces.push_back(face_average(pose2->pose.face, pose2->stats));
+    record.faces.back().face += " pose 2";
+    return finish_flip(options, persist, session, pose1->pose, pose1->stats.stddev(),
+                       pose1->stats.count(), *pose2, std::move(record));
+}
+
+Result<FixtureStep> run_flat_flip_pose(const ProcedureEnv& env, const ProcedureOptions& options,
+                                       int pose, std::optional<SixPositionState> state,
+                                       const Persist& persist) {
+    auto begun = Session::begin(env, options);
+    if (!begun) {
+        return begun.error();
+    }
+    Session& session = *begun;
+    if (pose == 2 && !state) {
+        return session.fail(solve_flip(std::nullopt, FlipPose{}).error());
+    }
+    if (state && state->counts_per_g != session.counts_per_g()) {
+        return session.fail(make_error(
+            ErrorKind::usage,
+            fmt::format("pose 1 was measured at {} counts/g, the device now gives {}; start "
+                        "over with `flat --flip --clear`",
+                        state->counts_per_g, session.counts_per_g())));
+    }
+    auto measured = measure_flip_pose(options, session, pose);
+    if (!measured) {
+        return session.fail(measured.error());
+    }
+    FixtureStep step;
+    if (pose == 1) {
+        if (state) {
+            session.notes().push_back("pose 1 measured again: the one kept before is replaced");
+        }
+        step.state = SixPositionState{};
+        step.state.store_key = env.device.info().store_key;
+        step.state.started_at = options.timestamp;
+        step.state.as_found_lsb = session.as_found();
+        step.state.counts_per_g = session.counts_per_g();
+        keep_pose(step.state, *measured);
+        CalibrationRecord record = session.new_record("flat --flip --pose 1");
+        record.samples_per_face = measured->stats.count();
+        record.faces.push_back(face_average(measured->pose.face, measured->stats));
+        record.faces.back().face += " pose 1";
+        record.noise_g = measured->stats.stddev();
+        auto kept = conclude_kept_step(session, options.limits, std::move(record),
+                                       "pose 1 recorded; turn the board 180 degrees about the "
+                                       "vertical axis and run `flat --flip --pose 2`");
+        if (!kept) {
+            return kept.error();
+        }
+        step.record = std::move(kept).value();
+        return step;
+    }
+    CalibrationRecord record = session.new_record("flat --flip");
+    // The first call's registers are the as-found values of the whole procedure.
+    record.as_found_lsb = state->as_found_lsb;
+    record.samples_per_face = measured->stats.count();
+    std::optional<FlipPose> pose1;
+    Vec3 pose1_noise{};
+    std::size_t pose1_samples = 0;
+    if (const std::optional<Face> face = kept_face(*state)) {
+        const std::size_t i = face_index(*face);
+        pose1 = FlipPose{*face, *state->part_reading_g[i]};
+        pose1_noise = state->noise_g[i];
+        pose1_samples = state->samples[i];
+        // Kept with the registers taken out, as the state holds it.
+        record.faces.push_back(FaceAverage{face->name() + " pose 1", pose1->part_reading_g,
+                                           pose1_noise, pose1_samples});
+    }
+    record.faces.push_back(face_average(measured->pose.face, measured->stats));
+    record.faces.back().face += " pose 2";
+    auto finished = finish_flip(options, persist, session, pose1, pose1_noise, pose1_samples,
+                                *measured, std::move(record));
     if (!finished) {
         return finished.error();
     }

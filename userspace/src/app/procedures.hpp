@@ -72,4 +72,16 @@ Result<FixtureStep> run_six_fixture(const ProcedureEnv& env, const ProcedureOpti
                                     Face face, std::optional<SixPositionState> state,
                                     const Persist& persist);
 
+// flat --flip, operator mode: pose 1, then `turned` waits for the operator to say the
+// board is turned (an error when the input ends or the run is interrupted), then pose 2.
+using AwaitOperator = std::function<Result<void>()>;
+Result<CalibrationRecord> run_flat_flip(const ProcedureEnv& env, const ProcedureOptions& options,
+                                        const Persist& persist, const AwaitOperator& turned);
+
+// flat --flip --pose 1|2, fixture mode: pose 1 is kept in a state (the slot of its face),
+// pose 2 finishes from it; `state` is what the store holds for this board, if anything.
+Result<FixtureStep> run_flat_flip_pose(const ProcedureEnv& env, const ProcedureOptions& options,
+                                       int pose, std::optional<SixPositionState> state,
+                                       const Persist& persist);
+
 }  // namespace accelcal

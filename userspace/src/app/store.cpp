@@ -46,8 +46,10 @@ std::filesystem::path CalibrationStore::calibration_path(const std::string& key)
     return directory_ / (store_file_stem(key) + ".json");
 }
 
-std::filesystem::path CalibrationStore::six_state_path(const std::string& key) const {
-    return directory_ / (store_file_stem(key) + ".six-state.json");
+std::filesystem::path CalibrationStore::six_state_path(const std::string& key,
+                                                       PoseStateKind kind) const {
+    return directory_ / (store_file_stem(key) +
+                         (kind == PoseStateKind::flip ? ".flip-state.json" : ".six-state.json"));
 }
 
 void CalibrationStore::sync_directory() const {
@@ -144,9 +146,9 @@ Result<void> CalibrationStore::save(const StoredCalibration& calibration) const 
                               encode_calibration(calibration));
 }
 
-Result<std::optional<SixPositionState>> CalibrationStore::load_six_state(
-    const std::string& key) const {
-    const auto path = six_state_path(key);
+Result<std::optional<SixPositionState>> CalibrationStore::load_six_state(const std::string& key,
+                                                                         PoseStateKind kind) const {
+    const auto path = six_state_path(key, kind);
     auto text = read_if_present(path);
     if (!text) {
         return text.error();
@@ -154,20 +156,22 @@ Result<std::optional<SixPositionState>> CalibrationStore::load_six_state(
     if (!*text) {
         return std::optional<SixPositionState>{};
     }
-    auto decoded = decode_six_state(**text, key);
+    auto decoded = decode_six_state(**text, key, kind);
     if (!decoded) {
         return store_error(
-            path, "refused: " + decoded.error().message + "; discard it with `six --clear`");
+            path, "refused: " + decoded.error().message + "; discard it with `" +
+                      (kind == PoseStateKind::flip ? "flat --flip --clear" : "six --clear") + "`");
     }
     return std::optional<SixPositionState>(std::move(decoded).value());
 }
 
-Result<void> CalibrationStore::save_six_state(const SixPositionState& state) const {
-    return replace_atomically(six_state_path(state.store_key), encode_six_state(state));
+Result<void> CalibrationStore::save_six_state(const SixPositionState& state,
+                                              PoseStateKind kind) const {
+    return replace_atomically(six_state_path(state.store_key, kind), encode_six_state(state, kind));
 }
 
-Result<void> CalibrationStore::clear_six_state(const std::string& key) const {
-    return remove_if_present(six_state_path(key));
+Result<void> CalibrationStore::clear_six_state(const std::string& key, PoseStateKind kind) const {
+    return remove_if_present(six_state_path(key, kind));
 }
 
 Result<void> CalibrationStore::remove_if_present(const std::filesystem::path& path) const {

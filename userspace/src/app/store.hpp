@@ -14,16 +14,21 @@ class CalibrationStore {
 
     const std::filesystem::path& directory() const { return directory_; }
     std::filesystem::path calibration_path(const std::string& key) const;
-    std::filesystem::path six_state_path(const std::string& key) const;
+    std::filesystem::path six_state_path(const std::string& key,
+                                         PoseStateKind kind = PoseStateKind::six) const;
     std::filesystem::path unfinished_run_path(const std::string& key) const;
 
     // Nothing saved yet is not an error; a file that does not validate is.
     Result<std::optional<StoredCalibration>> load(const std::string& key) const;
     Result<void> save(const StoredCalibration& calibration) const;
 
-    Result<std::optional<SixPositionState>> load_six_state(const std::string& key) const;
-    Result<void> save_six_state(const SixPositionState& state) const;
-    Result<void> clear_six_state(const std::string& key) const;
+    // The fixture-mode poses kept between calls: six's faces, or flat --flip's pose 1.
+    Result<std::optional<SixPositionState>> load_six_state(
+        const std::string& key, PoseStateKind kind = PoseStateKind::six) const;
+    Result<void> save_six_state(const SixPositionState& state,
+                                PoseStateKind kind = PoseStateKind::six) const;
+    Result<void> clear_six_state(const std::string& key,
+                                 PoseStateKind kind = PoseStateKind::six) const;
 
     Result<std::optional<UnfinishedRun>> load_unfinished_run(const std::string& key) const;
     Result<void> save_unfinished_run(const UnfinishedRun& run) const;

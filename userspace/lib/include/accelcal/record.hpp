@@ -8,6 +8,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "accelcal/flip.hpp"
 #include "accelcal/limits.hpp"
 #include "accelcal/solvers.hpp"
 #include "accelcal/vec3.hpp"
@@ -46,6 +47,11 @@ struct CalibrationRecord {
     double device_time_s = 0.0;  // samples taken / ODR, this run
     std::optional<SixPositionSolution> six;
     std::optional<LeastSquaresFit> lsq;
+    // flat and flat --flip: the face up; its other two axes' part_offset_g is what flat
+    // took as offset there, the table's tilt included unless flip cancelled it.
+    std::optional<Face> flat_face;
+    // flat --flip: the tilt the two poses found.
+    std::optional<FlipSolution> flip;
     std::vector<FaceAverage> faces;
     std::vector<LimitCheck> checks;
     std::vector<std::string> notes;

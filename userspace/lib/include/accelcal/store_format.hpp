@@ -46,8 +46,14 @@ struct SixPositionState {
     std::array<std::size_t, 6> samples{};
 };
 
-std::string encode_six_state(const SixPositionState& state);
-Result<SixPositionState> decode_six_state(std::string_view text, std::string_view expected_key);
+// flat --flip --pose 1 keeps its pose the same way: the slot of the face that was up
+// holds it. Each kind has its own format name, so neither reads the other's file.
+enum class PoseStateKind { six, flip };
+
+std::string encode_six_state(const SixPositionState& state,
+                             PoseStateKind kind = PoseStateKind::six);
+Result<SixPositionState> decode_six_state(std::string_view text, std::string_view expected_key,
+                                          PoseStateKind kind = PoseStateKind::six);
 
 // The settings a procedure changes and puts back.
 struct DeviceSettings {
