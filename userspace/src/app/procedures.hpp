@@ -38,6 +38,9 @@ struct ProcedureOptions {
     double noise_target_g = 0.0002;
     double noise_sigmas = 3.0;
     std::size_t max_samples = 20000;
+    // What the output's rounding asks for on top of the noise (the 10-bit part's 3.9 mg
+    // count) is held to this much device time per pose; AN4069 waits 1.3 s.
+    std::chrono::milliseconds pose_budget{1250};
 };
 
 struct ProcedureEnv {
@@ -68,5 +71,17 @@ struct FixtureStep {
 Result<FixtureStep> run_six_fixture(const ProcedureEnv& env, const ProcedureOptions& options,
                                     Face face, std::optional<SixPositionState> state,
                                     const Persist& persist);
+
+// flat --flip, operator mode: pose 1, then `turned` waits for the operator to say the
+// board is turned (an error when the input ends or the run is interrupted), then pose 2.
+using AwaitOperator = std::function<Result<void>()>;
+Result<CalibrationRecord> run_flat_flip(const ProcedureEnv& env, const ProcedureOptions& options,
+                                        const Persist& persist, const AwaitOperator& turned);
+
+// flat --flip --pose 1|2, fixture mode: pose 1 is kept in a state (the slot of its face),
+// pose 2 finishes from it; `state` is what the store holds for this board, if anything.
+Result<FixtureStep> run_flat_flip_pose(const ProcedureEnv& env, const ProcedureOptions& options,
+                                       int pose, std::optional<SixPositionState> state,
+                                       const Persist& persist);
 
 }  // namespace accelcal
