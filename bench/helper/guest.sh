@@ -208,9 +208,10 @@ run_flip_operator() {
 	result flip-operator "$params" $_rc "$(elapsed "$_t0")" "$(log_device_s /tmp/bench.jsonl 2)"
 }
 
-# Fixture mode with the default method (mean4); then the same five faces, kept from
-# before the sixth call, completed again with --method midpoint, whose offsets take a
-# face's tilt only to second order (its device time is the sixth call's alone).
+# Fixture mode with the default method (midpoint, which takes a face's tilt only to
+# second order); then the same five faces, kept from before the sixth call, completed
+# again with --method mean4, whose four-face mean takes the faces' tilt as offset (its
+# device time is the sixth call's alone).
 run_six_fixture() {
 	local _t0 _rc=0 _face _a _state=
 	rm -f /tmp/bench.jsonl /tmp/bench-six-state.json
@@ -224,16 +225,16 @@ run_six_fixture() {
 	done
 	result six-fixture "$params" $_rc "$(elapsed "$_t0")" "$(log_device_s /tmp/bench.jsonl 6)"
 	if [ ! -e /tmp/bench-six-state.json ]; then
-		not_run six-fixture-midpoint "the first five faces did not pass"
+		not_run six-fixture-mean4 "the first five faces did not pass"
 		return
 	fi
 	for _a in x y z; do echo 0 >"$DEV/in_accel_${_a}_calibbias"; done
 	cp /tmp/bench-six-state.json "$_state"
 	rm -f /tmp/bench.jsonl
 	_t0=$(now_s)
-	helper /tmp/bench.jsonl six --face -Z --method midpoint
+	helper /tmp/bench.jsonl six --face -Z --method mean4
 	_rc=$?
-	result six-fixture-midpoint "$params" $_rc "$(elapsed "$_t0")" "$(log_device_s /tmp/bench.jsonl 1)"
+	result six-fixture-mean4 "$params" $_rc "$(elapsed "$_t0")" "$(log_device_s /tmp/bench.jsonl 1)"
 }
 
 # Operator mode as 30-six-operator.sh turns the board: each face until the helper says

@@ -125,15 +125,3 @@ face_gravity() {
 		[ "$_f" = "$2" ] && echo "$_x $_y $_z"
 	done
 }
-
-# mean4_alias TILTS: what a six-position run's mean-of-four-0-g-faces offsets (the
-# helper's default, mean4) leave as true 0 g offset on those faces, ug per axis "AX AY
-# AZ": each axis's offset is the mean of its readings on the four faces where it should
-# read 0 g, which holds the mean of that axis's share of the tilted gravity, so the
-# written correction leaves minus that mean (less rounding and noise). The midpoint of
-# +1 g and -1 g takes a tilt only to second order (38 ug at 0.5 degrees).
-mean4_alias() {
-	printf '%s\n' "$1" | awk '
-		{ a = index("XYZ", substr($1, 2, 1)); for (i = 1; i <= 3; i++) if (i != a) s[i] += $(i + 1) }
-		END { printf "%d %d %d\n", -s[1] / 4, -s[2] / 4, -s[3] / 4 }'
-}

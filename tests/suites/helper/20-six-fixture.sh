@@ -38,8 +38,9 @@ six_part() { # part idx seed
 			check_eq "$tag: no register written before the sixth face" 0 "$(off_writes "$idx")"
 		fi
 	done
-	# mean4 (the default) takes the faces' tilt as offset: the truth is what it leaves
-	check_truth "$idx" "$tag" $(mean4_alias "$faces")
+	# midpoint (the default) sees a face's tilt only through its cosine (38 ug at
+	# 0.5 degrees): the truth is 0 within the rounding and the noise
+	check_truth "$idx" "$tag"
 	sens=$(json_array /tmp/six.$part.jsonl sensitivity)
 	log "$tag: sensitivity $sens"
 	# The face tilts take at most 4e-5 off a sensitivity, the cross terms of a tilt 1e-4.

@@ -43,8 +43,9 @@ operator_part() { # part idx seed
 	check_eq "$tag: exits 0" 0 "$rc"
 	check "$tag: it said what it was waiting for" grep -q "waiting for the board" "$op"
 	check "$tag: it prompted for the faces" grep -q "turn the board so one of these faces is up" "$op"
-	# mean4 (the default) takes the faces' tilt as offset: the truth is what it leaves
-	check_truth "$idx" "$tag" $(mean4_alias "$faces")
+	# midpoint (the default) sees a face's tilt only through its cosine (38 ug at
+	# 0.5 degrees): the truth is 0 within the rounding and the noise
+	check_truth "$idx" "$tag"
 }
 
 if helper_drv_up 8451,8452; then

@@ -59,8 +59,8 @@ check_level() {
 }
 
 # check_truth IDX TAG [EX EY EZ]: the model's effective 0 g offset is within
-# RESIDUAL_MAX_UG of EX EY EZ ug (default 0 0 0: what six reaches on exact faces;
-# mean4_alias, boards.sh, on tilted ones).
+# RESIDUAL_MAX_UG of EX EY EZ ug (default 0 0 0: what six reaches, on exact or
+# tilted faces alike with the midpoint).
 check_truth() {
 	local _i=$1 _tag=$2 _e="${3:-0} ${4:-0} ${5:-0}"
 	set -- $(sim_get "$_i" truth_offset_ug) $_e

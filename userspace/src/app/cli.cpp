@@ -61,7 +61,7 @@ struct CommandOptions {
     bool flip_clear = false;
     std::string six_face;
     bool six_clear = false;
-    std::string method = "mean4";
+    std::string method = "midpoint";
     bool restore_if_present = false;
 };
 
@@ -841,8 +841,9 @@ int run_cli(int argc, char** argv, const CancelToken& cancel) {
     six->add_option("--face", options.six_face, "fixture mode: the face up for this call");
     six->add_flag("--clear", options.six_clear, "discard the fixture-mode faces measured so far");
     six->add_option("--method", options.method,
-                    "offset from the mean of the four 0 g faces (mean4) or the midpoint of "
-                    "+1 g and -1 g (midpoint)")
+                    "offset from the midpoint of +1 g and -1 g (midpoint: a tilted face "
+                    "moves it by the tilt's cosine only) or the mean of the four 0 g faces "
+                    "(mean4: takes the faces' tilt as offset)")
         ->check(CLI::IsMember({"mean4", "midpoint"}))
         ->capture_default_str();
     app.add_subcommand("zero",

@@ -27,7 +27,7 @@ struct ProcedureOptions {
     std::optional<double> odr;           // default: the fastest rate the device has
     Face face{Axis::z, +1};
     std::chrono::milliseconds timeout{60000};
-    SixMethod six_method = SixMethod::mean_of_zero_g_faces;
+    SixMethod six_method = SixMethod::midpoint;
     std::string serial;
     // verify: the sensitivities a six-position calibration saved, so the vertical axis is
     // judged against what it should read (s x 1 g), not against 1 g.
