@@ -26,8 +26,8 @@ NOTE_ADDR=0x1d
 echo '{"offset_mg": 245}' >"$LIMITS"
 modprobe i2c-dev || { not_ok "load i2c-dev" "modprobe failed"; exit 1; }
 
-# `flat --flip` comes from another branch: without it its rows say so and fail.
-if "$CAL" --help 2>&1 | grep -q -- '--flip'; then FLIP=1; else FLIP=0; fi
+# A helper without `flat --flip` (an older build): its rows say so and fail.
+if "$CAL" flat --help 2>&1 | grep -q -- '--flip'; then FLIP=1; else FLIP=0; fi
 
 reg_write() { # bus reg value
 	i2cset -f -y "$1" $NOTE_ADDR "$2" "$3" || return 1
