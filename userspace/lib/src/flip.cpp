@@ -1,6 +1,7 @@
 #include "accelcal/flip.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include <fmt/format.h>
