@@ -10,6 +10,10 @@ declare -A BENCH_KERNEL_SPEC=(
 	[arm64-6.1]="arm64 6.1.0-58-arm64 bookworm linux-image-6.1.0-58-arm64:arm64 linux-headers-6.1.0-58-arm64:arm64 linux-headers-6.1.0-58-common linux-kbuild-6.1"
 	[arm64-6.12]="arm64 6.12.117+deb13-arm64 trixie linux-image-6.12.117+deb13-arm64:arm64 linux-headers-6.12.117+deb13-arm64:arm64 linux-headers-6.12.117+deb13-common linux-kbuild-6.12.117+deb13"
 )
+# The debug kernel is built from source by scripts/debug-kernel.sh (make check-debug),
+# not fetched: it has no packages and is not in BENCH_KERNELS, so make deps and make
+# check leave it alone.
+BENCH_KERNEL_SPEC[amd64-6.1-debug]="amd64 6.1.194-mma845x-debug bookworm"
 BENCH_KERNELS=(amd64-6.1 amd64-6.12 amd64-7.3 arm64-6.1 arm64-6.12)
 
 # The suites of each Debian release the bench takes packages from.
