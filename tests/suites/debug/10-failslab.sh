@@ -19,6 +19,7 @@ check "failslab and kmemleak are in this kernel" test -w "$FS/ignore-gfp-wait" -
 # Objects from the boot and earlier scenarios are not this scenario's to report.
 echo clear >"$KML"
 drv_up mma8451 parts=8451 || exit 1
+sim_set 0 noise_ug_rthz 0 0
 client=$(sim_info 0 client)
 check "unbind" sh -c "echo $client >$D/unbind"
 base_iio=$(ls /sys/bus/iio/devices | wc -l)
@@ -26,15 +27,17 @@ check_eq "no IIO device once unbound" 0 "$base_iio"
 
 # fail-nth counts only the sites failslab lets through: sleeping allocations too (the
 # default skips them, and a probe makes almost only those). probability 0 keeps every
-# other task's allocations whole. Each forced failure is logged with its stack, which
+# other task's allocations whole; times -1 lifts the default limit of one failure per
+# boot, which left every N after the first failing nothing. Each forced failure is logged with its stack, which
 # shows whether it landed in the driver; the rate limit would drop most of them.
 saved=
-for f in ignore-gfp-wait probability verbose verbose_ratelimit_interval_ms; do
+for f in ignore-gfp-wait probability times verbose verbose_ratelimit_interval_ms; do
 	read -r v <"$FS/$f"
 	saved="$saved $f=$v"
 done
 echo N >"$FS/ignore-gfp-wait"
 echo 0 >"$FS/probability"
+echo -1 >"$FS/times"
 echo 2 >"$FS/verbose"
 echo 0 >"$FS/verbose_ratelimit_interval_ms"
 
