@@ -7,13 +7,17 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
-plan 11
+plan 12
 
 FS=/sys/kernel/debug/failslab
 D=/sys/bus/i2c/drivers/mma845x
 KML=/sys/kernel/debug/kmemleak
 # Far above what a probe allocates: a bind that never succeeds ends the loop here.
 MAX_N=3000
+# A failure the kernel forces on a __GFP_NOWARN allocation leaves no trace, and its
+# caller may fall back and bind anyway: one good bind does not show that N passed the
+# last allocation of the bind. RUN_OUT good binds in a row do (each is unbound again).
+RUN_OUT=30
 
 check "failslab and kmemleak are in this kernel" test -w "$FS/ignore-gfp-wait" -a -w "$KML" || exit 1
 # Objects from the boot and earlier scenarios are not this scenario's to report.
@@ -42,8 +46,8 @@ echo 2 >"$FS/verbose"
 echo 0 >"$FS/verbose_ratelimit_interval_ms"
 
 n=1
-bad_rc='' left='' warned='' in_probe=0 bound=0
-while [ $n -le $MAX_N ]; do
+bad_rc='' left='' warned='' in_probe=0 bound=0 good_in_a_row=0
+while [ $n -le $MAX_N ] && [ $good_in_a_row -lt $RUN_OUT ]; do
 	mark="mma845x-failslab: N=$n."
 	echo "$mark" >/dev/kmsg
 	# One process opens the bind file, arms fail-nth, then writes: the allocations
@@ -53,13 +57,21 @@ while [ $n -le $MAX_N ]; do
 	rc=$?
 	win=$(dmesg | awk -v m="$mark" 'index($0, m) { keep = 1; next } keep')
 	if [ -e "$D/$client" ]; then
-		# A bind that succeeded with an allocation failed would be a probe that
-		# ignored the error; a failed write here would be one that did not say so.
+		# A bind that succeeded with an allocation of the probe failed would be a probe
+		# that ignored the error; a failed write here would be one that did not say so.
+		# Past the probe the driver core tolerates some failures (its uevent), which
+		# are not this driver's.
 		[ $rc -eq 0 ] || bad_rc="$bad_rc $n(bound, exit $rc)"
-		case $win in *bind_store*) bad_rc="$bad_rc $n(bound though an allocation of the bind failed)" ;; esac
-		bound=$n
-		break
+		case $win in *mma845x_core_probe* | *mma845x_i2c_probe*)
+			bad_rc="$bad_rc $n(bound though an allocation of the probe failed)" ;;
+		esac
+		[ $good_in_a_row -eq 0 ] && bound=$n
+		good_in_a_row=$((good_in_a_row + 1))
+		echo "$client" >"$D/unbind" 2>/dev/null || bad_rc="$bad_rc $n(no unbind)"
+		n=$((n + 1))
+		continue
 	fi
+	good_in_a_row=0
 	[ $rc -ne 0 ] || bad_rc="$bad_rc $n(exit 0, not bound)"
 	[ "$(ls /sys/bus/iio/devices | wc -l)" = "$base_iio" ] || left="$left $n"
 	case $win in *mma845x_core_probe* | *mma845x_i2c_probe*) in_probe=$((in_probe + 1)) ;; esac
@@ -71,8 +83,9 @@ for kv in $saved; do
 	echo "${kv#*=}" >"$FS/${kv%%=*}"
 done
 
-log "the bind succeeded at N=$bound: $((bound - 1)) allocations failed in turn, $in_probe inside the driver's probe"
-check_range "a bind succeeds within $MAX_N allocations" 1 $MAX_N "$bound"
+log "binds succeeded from N=$bound on ($good_in_a_row in a row by N=$((n - 1))), $in_probe failed binds with the failure inside the driver's probe"
+check_eq "$RUN_OUT good binds in a row within $MAX_N allocations" $RUN_OUT "$good_in_a_row"
+check "the last good bind stays bound" sh -c "echo $client >$D/bind"
 check_eq "every failed bind returned an error, the good one none" "" "$bad_rc"
 check_eq "no failed bind left an IIO device or trigger behind" "" "$left"
 check_eq "no warning in the log of any failed bind" "" "$warned"
