@@ -8,4 +8,4 @@ debug-kernel: need-deps
 	scripts/debug-kernel.sh
 
 check-debug: need-deps
-	tests/debug-kernel/check
+	tests/debug-kernel/run
