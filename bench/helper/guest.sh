@@ -119,22 +119,32 @@ fresh() {
 	[ "$_state" = clean ] || { leaks=$((leaks + 1)); log "mma$part board $board leaked:$_state"; }
 }
 
-# log_device_s LOG POSES: the records' device time in LOG (one JSON record a line), per pose.
+# log_device_s LOG POSES: from the records in LOG (one JSON record a line), per pose, the
+# device time the helper measured for and the device time it spent waiting for the board
+# to lie still on an acceptable face (the operator's turns): "MEASURING WAITING".
 log_device_s() {
-	sed -n 's/.*"device_time_s": *\([0-9.eE+-]*\).*/\1/p' "$1" |
-		awk -v n="$2" '{ s += $1 } END { printf "%.3f\n", n ? s / n : 0 }'
+	awk -v n="$2" '
+		function field(key,   v) {
+			if (!match($0, "\"" key "\": *[0-9.eE+-]+")) return 0
+			v = substr($0, RSTART, RLENGTH)
+			sub(/.*: */, "", v)
+			return v + 0
+		}
+		{ d += field("device_time_s"); w += field("waiting_time_s") }
+		END { if (n) printf "%.3f %.3f\n", (d - w) / n, w / n; else print "0 0" }' "$1"
 }
 
-# result METHOD PARAMS RC WALL_S DEVICE_S_PER_POSE [EXTRA...]: one result line for the
-# board in part 0 (the helper's) or, for the note, part 1.
+# result METHOD PARAMS RC WALL_S "DEVICE_S [WAIT_S]" [EXTRA...]: one result line for the
+# board in part 0 (the helper's) or, for the note, part 1; device time per pose.
 result() {
-	local _m=$1 _params=$2 _rc=$3 _wall=$4 _dev=$5 _idx=0 _t _l
+	local _m=$1 _params=$2 _rc=$3 _wall=$4 _dev=${5%% *} _wait=0 _idx=0 _t _l
+	case $5 in *' '*) _wait=${5#* } ;; esac
 	shift 5
 	case $_m in note*) _idx=1 ;; esac
 	_t=$(sim_get $_idx truth_offset_ug)
 	_l=$(level_reading "$_params" $_t)
 	set -- $_t $_l "$@"
-	echo "# result method=$_m part=$part board=$board x=$1 y=$2 z=$3 lx=$4 ly=$5 lz=$6 rc=$_rc wall_s=$_wall device_s=$_dev reach=$reach ${7:+$7}"
+	echo "# result method=$_m part=$part board=$board x=$1 y=$2 z=$3 lx=$4 ly=$5 lz=$6 rc=$_rc wall_s=$_wall device_s=$_dev wait_s=$_wait reach=$reach ${7:+$7}"
 }
 
 elapsed() { awk -v a="$1" -v b="$(now_s)" 'BEGIN { printf "%.2f\n", b - a }'; }

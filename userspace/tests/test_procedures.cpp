@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -152,6 +153,8 @@ TEST_CASE("flat spends its samples once: still windows and the check count towar
     const std::size_t window = 12;
     CHECK(bench.device.samples_taken() <= record->samples_per_face + window);
     CHECK(bench.device.samples_taken() >= record->samples_per_face);
+    // Still from the first sample: nothing was spent waiting for the board.
+    CHECK(record->waiting_time_s == 0.0);
     // The as-found average, then the shorter check after the write.
     REQUIRE(record->faces.size() >= 2);
     CHECK(record->faces[1].face == "+Z (after the write)");
@@ -468,6 +471,51 @@ TEST_CASE("six-position operator mode follows the board face by face", "[procedu
     REQUIRE(record->lsq.has_value());
     CHECK(record->lsq->model.matrix[2][2] == Catch::Approx(1.01).margin(0.001));
     CHECK(record->faces.size() == 7);
+}
+
+TEST_CASE("operator mode counts the wait for each turn apart from the measuring",
+          "[procedures][six]") {
+    Bench bench(14, 19);
+    bench.device.physics.bias_g = {0.01, 0.02, -0.015};
+    // The board spends 3000 samples on each face, of which the helper needs 500 and its
+    // stillness windows; the rest is the operator's.
+    rotate_through_faces(bench.device, 3000);
+    bench.options.samples = 500;
+    auto record = run_six_operator(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK(record->pass);
+    const auto taken = static_cast<double>(bench.device.samples_taken());
+    REQUIRE(record->device_time_s > 0.0);
+    const double odr = taken / record->device_time_s;
+    const double window = std::clamp(odr / 4.0, 8.0, 64.0);
+    const double waiting = record->waiting_time_s * odr;
+    CHECK(waiting >= 5 * (3000 - 500 - 3 * window));
+    // Six faces of 500 samples and the check on the verify face, a straddled window each.
+    CHECK(taken - waiting <= 7 * (500 + window));
+    CHECK(taken - waiting >= 6 * 500);
+}
+
+TEST_CASE("six sizes the faces after the first from the noise measured on the faces before",
+          "[procedures][six]") {
+    // A few windows' noise floor wanders by a tenth, and the sample count with its square;
+    // faces sized from everything measured so far agree to a few percent (this board: 917 to
+    // 960 samples, against 716 to 831 sized from each face's windows).
+    Bench bench(12, 27);
+    bench.device.physics.noise_g = 0.00198 * 126.0 / 99.0;
+    bench.device.physics.bias_g = {0.012, -0.02, 0.015};
+    rotate_through_faces(bench.device, 3000);
+    auto record = run_six_operator(bench.env(), bench.options, bench.persist);
+    REQUIRE(record.ok());
+    CHECK(record->pass);
+    REQUIRE(record->faces.size() == 7);
+    std::size_t fewest = record->faces[1].samples;
+    std::size_t most = fewest;
+    for (std::size_t i = 2; i < 6; ++i) {
+        fewest = std::min(fewest, record->faces[i].samples);
+        most = std::max(most, record->faces[i].samples);
+    }
+    INFO("faces 2 to 6: " << fewest << " to " << most << " samples");
+    CHECK(static_cast<double>(most) <= 1.08 * static_cast<double>(fewest));
 }
 
 TEST_CASE("six-position fixture mode keeps faces between calls", "[procedures][six]") {

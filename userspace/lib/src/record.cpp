@@ -82,6 +82,7 @@ nlohmann::json to_json(const CalibrationRecord& r, std::string_view command) {
     doc["noise_mg"] = mg_json(r.noise_g);
     doc["samples_per_face"] = r.samples_per_face;
     doc["device_time_s"] = r.device_time_s;
+    doc["waiting_time_s"] = r.waiting_time_s;
     if (r.six) {
         doc["six_position"] = {
             {"offset_mean_of_zero_g_faces_mg", mg_json(r.six->offset_mean_of_zero_g_faces)},

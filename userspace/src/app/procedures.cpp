@@ -72,7 +72,7 @@ class Session {
                                options_.limits.max_noise_mg * 1e-3,
                                options_.timeout,
                                window_samples_,
-                               samples_taken_.get(),
+                               counts_.get(),
                                env_.clock};
     }
     int counts_per_g() const { return counts_per_g_; }
@@ -96,9 +96,10 @@ class Session {
         // with more oversampling would not help: less noise per sample, fewer samples, and
         // under half a count the dither stops and the mean sticks to a count (up to 3.9 mg
         // off) however long it averages. So the fastest rate stays, and what the rounding
-        // alone asks for on top of the noise is held to the budget: 1000 samples, 3 sigma of
-        // 0.216 mg instead of 0.200 on a typical 8453, which the rounding to 1.953 mg
-        // registers feels only when the offset sits within 0.016 mg of a rounding edge. A
+        // alone asks for on top of the noise is held to the budget: 960 samples, 3 sigma of
+        // 0.221 mg instead of 0.200 on a typical 8453, which the rounding to 1.953 mg
+        // registers feels only when the offset sits within 0.021 mg of a rounding edge. 1.2 s
+        // leaves six's fixture calls, each with its share of the check, under the note's 1.3. A
         // part whose own noise asks for more still gets it.
         const auto sized = [&](double sigma_g) {
             return samples_for_noise(sigma_g, options_.noise_target_g, options_.noise_sigmas,
@@ -162,7 +163,7 @@ class Session {
     // The notes so far, and how the samples were taken.
     std::vector<std::string> final_notes() const {
         std::vector<std::string> out = notes_;
-        out.push_back(fmt::format("{} samples at {} Hz: {:.2f} s of device time", *samples_taken_,
+        out.push_back(fmt::format("{} samples at {} Hz: {:.2f} s of device time", counts_->taken,
                                   odr_hz_, device_time_s()));
         if (env_.device.sampling_path() == SamplingPath::buffer) {
             out.push_back("sampled through the IIO buffer");
@@ -172,7 +173,8 @@ class Session {
         return out;
     }
 
-    double device_time_s() const { return odr_hz_ > 0 ? *samples_taken_ / odr_hz_ : 0.0; }
+    double device_time_s() const { return seconds(counts_->taken); }
+    double waiting_time_s() const { return seconds(counts_->waiting); }
 
     CalibrationRecord new_record(const std::string& procedure) const {
         CalibrationRecord record;
@@ -187,6 +189,10 @@ class Session {
     }
 
   private:
+    double seconds(std::size_t samples) const {
+        return odr_hz_ > 0 ? static_cast<double>(samples) / odr_hz_ : 0.0;
+    }
+
     Session(const ProcedureEnv& env, const ProcedureOptions& options, SettingsGuard settings,
             CalibbiasGuard calibbias)
         : env_(env),
@@ -272,7 +278,7 @@ class Session {
     double odr_hz_ = 0.0;
     std::size_t window_samples_ = 16;
     // On the heap so the count survives the Session's moves.
-    std::unique_ptr<std::size_t> samples_taken_ = std::make_unique<std::size_t>(0);
+    std::unique_ptr<SampleCounts> counts_ = std::make_unique<SampleCounts>();
     std::vector<std::string> notes_;
 };
 
@@ -310,6 +316,7 @@ Result<CalibrationRecord> conclude(Session& session, const Persist& persist,
     record.pass = all_pass(record.checks);
     record.notes = session.final_notes();
     record.device_time_s = session.device_time_s();
+    record.waiting_time_s = session.waiting_time_s();
     if (!record.pass) {
         if (record.failure.empty()) {
             record.failure = failed_checks(record.checks);
@@ -335,6 +342,7 @@ Result<CalibrationRecord> conclude_kept_step(Session& session, const Limits& lim
                                              CalibrationRecord record, std::string note) {
     record.notes = session.final_notes();
     record.device_time_s = session.device_time_s();
+    record.waiting_time_s = session.waiting_time_s();
     record.notes.push_back(std::move(note));
     record.checks =
         check_limits(Measurements{{}, record.noise_g, std::nullopt, std::nullopt}, limits);
@@ -357,6 +365,8 @@ struct WriteCheck {
     double noise_g;
     std::size_t samples;       // the short check
     std::size_t full_samples;  // a re-measurement when the short check does not fit
+    // Still samples already taken after the write, which the short check counts.
+    SampleStats settled{};
 };
 
 Vec3 offset_on_face(const WriteCheck& check, const SampleStats& stats) {
@@ -370,8 +380,9 @@ Vec3 offset_on_face(const WriteCheck& check, const SampleStats& stats) {
 Result<SampleStats> check_write(const WriteCheck& check, const Triple& registers,
                                 OffsetEstimate& estimate, std::vector<std::string>& notes) {
     const double quantum_g = 1.0 / check.ctx.counts_per_g;
-    auto after = measure(check.ctx, check.samples,
-                         fmt::format("checking the write on face {}", check.face.name()));
+    auto after =
+        measure(check.ctx, check.samples,
+                fmt::format("checking the write on face {}", check.face.name()), check.settled);
     if (!after) {
         return after.error();
     }
@@ -559,6 +570,34 @@ struct SixProgress {
     std::array<std::size_t, 6> samples{};
 };
 
+// The per-sample noise of the faces measured so far, pooled within each face (the faces'
+// means differ by a g), on the noisiest axis; none before the first face.
+std::optional<double> pooled_noise_g(const SixProgress& progress) {
+    Vec3 weighted_variance{};
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < progress.samples.size(); ++i) {
+        for (std::size_t axis = 0; axis < 3; ++axis) {
+            const double sigma = progress.noise[i][axis];
+            weighted_variance[axis] += static_cast<double>(progress.samples[i]) * sigma * sigma;
+        }
+        total += progress.samples[i];
+    }
+    if (total == 0) {
+        return std::nullopt;
+    }
+    const double worst =
+        std::max({weighted_variance[0], weighted_variance[1], weighted_variance[2]});
+    return std::sqrt(worst / static_cast<double>(total));
+}
+
+SixProgress progress_of(const SixPositionState& state) {
+    SixProgress progress;
+    progress.part_readings = state.part_reading_g;
+    progress.noise = state.noise_g;
+    progress.samples = state.samples;
+    return progress;
+}
+
 std::vector<Face> remaining_faces(const SixFaceReadings& readings) {
     std::vector<Face> out;
     for (const Face& face : all_faces) {
@@ -620,6 +659,7 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
     // An operator lifts the board after the last face: verification waits for it to lie
     // still on a face again. A fixture still holds the last face.
     Face face = current_face.value_or(Face{Axis::z, +1});
+    SampleStats settled;
     if (!current_face) {
         env.feedback.prompt("offsets written; lay the board still on any face to verify");
         auto pose = wait_until_still(ctx, [](const StillPose& p) -> std::string {
@@ -629,6 +669,7 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
             return session.fail(pose.error());
         }
         face = *pose->face;
+        settled = pose->settled;
     }
     // What the verify face reads apart from the offset comes from that face's own average,
     // not from 1 g times the sensitivity: its horizontal axes also carry cross-axis coupling
@@ -638,7 +679,8 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
     const double noise_g = std::max({record.noise_g[0], record.noise_g[1], record.noise_g[2]});
     OffsetEstimate estimate(part_offset, {0, 0, 0}, samples);
     const WriteCheck check{
-        ctx, face, expected, noise_g, session.check_samples_for(noise_g, samples), samples};
+        ctx,     face,   expected, noise_g, session.check_samples_for(noise_g, samples),
+        samples, settled};
     auto after = check_write(check, *target, estimate, session.notes());
     if (!after) {
         return session.fail(after.error());
@@ -849,6 +891,7 @@ Result<CalibrationRecord> run_verify(const ProcedureEnv& env, const ProcedureOpt
     record.pass = all_pass(record.checks);
     record.notes = session.final_notes();
     record.device_time_s = session.device_time_s();
+    record.waiting_time_s = session.waiting_time_s();
     if (auto done = session.complete(); !done) {
         return done.error();
     }
@@ -865,7 +908,6 @@ Result<CalibrationRecord> run_six_operator(const ProcedureEnv& env, const Proced
     const SamplingContext ctx = session.sampling();
     SixProgress progress;
     CalibrationRecord record = session.new_record("six");
-    std::optional<std::size_t> samples;
     while (true) {
         const std::vector<Face> remaining = remaining_faces(progress.part_readings);
         if (remaining.empty()) {
@@ -888,15 +930,19 @@ Result<CalibrationRecord> run_six_operator(const ProcedureEnv& env, const Proced
         if (!pose) {
             return session.fail(pose.error());
         }
-        if (!samples) {
+        const std::optional<double> measured_noise_g = pooled_noise_g(progress);
+        if (!measured_noise_g) {
             note_quantisation(session, pose->noise_g);
-            samples = session.samples_for(pose->noise_g);
-            record.samples_per_face = *samples;
         }
+        // A few windows' noise floor is off by a tenth either way, and sized from it the
+        // first face's count is; the faces after it are sized from the noise of every
+        // sample measured so far.
+        const std::size_t samples = session.samples_for(measured_noise_g.value_or(pose->noise_g));
+        record.samples_per_face = std::max(record.samples_per_face, samples);
         const Face face = *pose->face;
         env.feedback.status(fmt::format("{} is up and still: measuring", face.name()));
         auto stats =
-            measure(ctx, *samples, fmt::format("averaging face {}", face.name()), pose->settled);
+            measure(ctx, samples, fmt::format("averaging face {}", face.name()), pose->settled);
         if (!stats) {
             return session.fail(stats.error());
         }
@@ -948,7 +994,9 @@ Result<FixtureStep> run_six_fixture(const ProcedureEnv& env, const ProcedureOpti
                         pose->face ? pose->face->name() : std::string("no face"), face.name())));
     }
     note_quantisation(session, pose->noise_g);
-    const std::size_t samples = session.samples_for(pose->noise_g);
+    // As in operator mode: the faces kept so far know the noise better than a few windows.
+    const std::optional<double> kept_noise_g = pooled_noise_g(progress_of(*state));
+    const std::size_t samples = session.samples_for(kept_noise_g.value_or(pose->noise_g));
     auto stats =
         measure(ctx, samples, fmt::format("averaging face {}", face.name()), pose->settled);
     if (!stats) {
@@ -966,12 +1014,9 @@ Result<FixtureStep> run_six_fixture(const ProcedureEnv& env, const ProcedureOpti
     step.state = *state;
     CalibrationRecord record = session.new_record("six");
     record.samples_per_face = samples;
-    SixProgress progress;
+    const SixProgress progress = progress_of(*state);
     for (const Face& f : all_faces) {
         const std::size_t k = face_index(f);
-        progress.part_readings[k] = state->part_reading_g[k];
-        progress.noise[k] = state->noise_g[k];
-        progress.samples[k] = state->samples[k];
         if (state->part_reading_g[k]) {
             // Raw averages as read: the part's reading with the registers of that call.
             record.faces.push_back(FaceAverage{f.name(), *state->part_reading_g[k],

@@ -40,7 +40,7 @@ struct ProcedureOptions {
     std::size_t max_samples = 20000;
     // What the output's rounding asks for on top of the noise (the 10-bit part's 3.9 mg
     // count) is held to this much device time per pose; AN4069 waits 1.3 s.
-    std::chrono::milliseconds pose_budget{1250};
+    std::chrono::milliseconds pose_budget{1200};
 };
 
 struct ProcedureEnv {

@@ -97,8 +97,8 @@ Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::
         return success();
     };
     auto sampled = ctx.device.sample(wanted, sink);
-    if (ctx.samples_taken != nullptr) {
-        *ctx.samples_taken += total.count() - already.count();
+    if (ctx.counts != nullptr) {
+        ctx.counts->taken += total.count() - already.count();
     }
     if (!sampled) {
         return sampled.error();
@@ -114,6 +114,7 @@ Result<StillPose> wait_until_still(const SamplingContext& ctx, const PoseFilter&
     std::string last_reason;
     std::string_view waiting_for;
     std::deque<SampleStats> recent;
+    std::size_t samples_seen = 0;
     while (true) {
         if (ctx.cancel.cancelled()) {
             return make_error(ErrorKind::procedure, "interrupted");
@@ -132,8 +133,9 @@ Result<StillPose> wait_until_still(const SamplingContext& ctx, const PoseFilter&
             return success();
         };
         auto sampled = ctx.device.sample(ctx.window_samples, sink);
-        if (ctx.samples_taken != nullptr) {
-            *ctx.samples_taken += window.count();
+        samples_seen += window.count();
+        if (ctx.counts != nullptr) {
+            ctx.counts->taken += window.count();
         }
         if (!sampled) {
             return sampled.error();
@@ -156,6 +158,9 @@ Result<StillPose> wait_until_still(const SamplingContext& ctx, const PoseFilter&
             }
             reason = accept(pose);
             if (reason.empty()) {
+                if (ctx.counts != nullptr) {
+                    ctx.counts->waiting += samples_seen - pose.settled.count();
+                }
                 return pose;
             }
         }

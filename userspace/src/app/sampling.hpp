@@ -13,6 +13,14 @@
 
 namespace accelcal {
 
+// The samples a procedure took, for its device time. `waiting` is the part of them taken
+// before the board lay still in a pose the procedure accepts: time an operator spends
+// turning the board, which no measurement can shorten.
+struct SampleCounts {
+    std::size_t taken = 0;
+    std::size_t waiting = 0;
+};
+
 struct SamplingContext {
     AccelDevice& device;
     Feedback& feedback;
@@ -21,8 +29,7 @@ struct SamplingContext {
     double max_noise_g;
     std::chrono::milliseconds timeout;
     std::size_t window_samples;
-    // Counts every sample taken, for the device time a procedure costs.
-    std::size_t* samples_taken = nullptr;
+    SampleCounts* counts = nullptr;
     Clock clock = wall_clock;
 };
 

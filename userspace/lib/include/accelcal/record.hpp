@@ -45,6 +45,8 @@ struct CalibrationRecord {
     Vec3 noise_g{};
     std::size_t samples_per_face = 0;
     double device_time_s = 0.0;  // samples taken / ODR, this run
+    // The part of it spent waiting for the board to lie still in an accepted pose.
+    double waiting_time_s = 0.0;
     std::optional<SixPositionSolution> six;
     std::optional<LeastSquaresFit> lsq;
     // flat and flat --flip: the face up; its other two axes' part_offset_g is what flat
