@@ -497,9 +497,11 @@ TEST_CASE("operator mode counts the wait for each turn apart from the measuring"
 
 TEST_CASE("six sizes the faces after the first from the noise measured on the faces before",
           "[procedures][six]") {
-    // A few windows' noise floor wanders by a tenth, and the sample count with its square;
-    // faces sized from everything measured so far agree to a few percent (this board: 917 to
-    // 960 samples, against 716 to 831 sized from each face's windows).
+    // A few windows' noise floor wanders by a tenth, and the sample count with its square.
+    // Every face after the first must get the count its measured noise asks for:
+    // (3 sigma / 0.2 mg)^2, sigma the per-sample noise of all the faces, pooled. The second
+    // face knows only the first face's noise: 960 samples on this board against 906 from
+    // all six. Sized as before, from the first face's windows alone, every face took 1090.
     Bench bench(12, 27);
     bench.device.physics.noise_g = 0.00198 * 126.0 / 99.0;
     bench.device.physics.bias_g = {0.012, -0.02, 0.015};
@@ -508,14 +510,24 @@ TEST_CASE("six sizes the faces after the first from the noise measured on the fa
     REQUIRE(record.ok());
     CHECK(record->pass);
     REQUIRE(record->faces.size() == 7);
-    std::size_t fewest = record->faces[1].samples;
-    std::size_t most = fewest;
-    for (std::size_t i = 2; i < 6; ++i) {
-        fewest = std::min(fewest, record->faces[i].samples);
-        most = std::max(most, record->faces[i].samples);
+    Vec3 weighted{};
+    double dof = 0.0;
+    for (std::size_t i = 0; i < 6; ++i) {
+        const FaceAverage& f = record->faces[i];
+        for (std::size_t axis = 0; axis < 3; ++axis) {
+            weighted[axis] +=
+                static_cast<double>(f.samples - 1) * f.noise_g[axis] * f.noise_g[axis];
+        }
+        dof += static_cast<double>(f.samples - 1);
     }
-    INFO("faces 2 to 6: " << fewest << " to " << most << " samples");
-    CHECK(static_cast<double>(most) <= 1.08 * static_cast<double>(fewest));
+    const double sigma = std::sqrt(std::max({weighted[0], weighted[1], weighted[2]}) / dof);
+    const double wanted =
+        std::pow(bench.options.noise_sigmas * sigma / bench.options.noise_target_g, 2.0);
+    for (std::size_t i = 1; i < 6; ++i) {
+        INFO("face " << record->faces[i].face << ": " << record->faces[i].samples
+                     << " samples, the noise asks for " << wanted);
+        CHECK(std::fabs(static_cast<double>(record->faces[i].samples) - wanted) <= 0.08 * wanted);
+    }
 }
 
 TEST_CASE("six-position fixture mode keeps faces between calls", "[procedures][six]") {

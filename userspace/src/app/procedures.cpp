@@ -99,7 +99,8 @@ class Session {
         // alone asks for on top of the noise is held to the budget: 960 samples, 3 sigma of
         // 0.221 mg instead of 0.200 on a typical 8453, which the rounding to 1.953 mg
         // registers feels only when the offset sits within 0.021 mg of a rounding edge. 1.2 s
-        // leaves six's fixture calls, each with its share of the check, under the note's 1.3. A
+        // keeps six's mean per face, the check after the write shared out, under the note's
+        // 1.3 s; the sixth fixture call, which takes that check, is about 1.45 s alone. A
         // part whose own noise asks for more still gets it.
         const auto sized = [&](double sigma_g) {
             return samples_for_noise(sigma_g, options_.noise_target_g, options_.noise_sigmas,
@@ -574,20 +575,25 @@ struct SixProgress {
 // means differ by a g), on the noisiest axis; none before the first face.
 std::optional<double> pooled_noise_g(const SixProgress& progress) {
     Vec3 weighted_variance{};
-    std::size_t total = 0;
+    std::size_t degrees_of_freedom = 0;
     for (std::size_t i = 0; i < progress.samples.size(); ++i) {
+        if (progress.samples[i] < 2) {
+            continue;  // a face not measured yet
+        }
+        // Each face's deviation is about its own mean: n - 1 degrees of freedom.
+        const std::size_t dof = progress.samples[i] - 1;
         for (std::size_t axis = 0; axis < 3; ++axis) {
             const double sigma = progress.noise[i][axis];
-            weighted_variance[axis] += static_cast<double>(progress.samples[i]) * sigma * sigma;
+            weighted_variance[axis] += static_cast<double>(dof) * sigma * sigma;
         }
-        total += progress.samples[i];
+        degrees_of_freedom += dof;
     }
-    if (total == 0) {
+    if (degrees_of_freedom == 0) {
         return std::nullopt;
     }
     const double worst =
         std::max({weighted_variance[0], weighted_variance[1], weighted_variance[2]});
-    return std::sqrt(worst / static_cast<double>(total));
+    return std::sqrt(worst / static_cast<double>(degrees_of_freedom));
 }
 
 SixProgress progress_of(const SixPositionState& state) {
@@ -678,9 +684,11 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
     const std::size_t samples = record.samples_per_face;
     const double noise_g = std::max({record.noise_g[0], record.noise_g[1], record.noise_g[2]});
     OffsetEstimate estimate(part_offset, {0, 0, 0}, samples);
-    const WriteCheck check{
-        ctx,     face,   expected, noise_g, session.check_samples_for(noise_g, samples),
-        samples, settled};
+    // The still windows count, but a window beyond them is taken whatever: the check must
+    // see the board where it is now, not only where it came to rest.
+    const std::size_t check_samples =
+        std::max(session.check_samples_for(noise_g, samples), settled.count() + ctx.window_samples);
+    const WriteCheck check{ctx, face, expected, noise_g, check_samples, samples, settled};
     auto after = check_write(check, *target, estimate, session.notes());
     if (!after) {
         return session.fail(after.error());
@@ -859,7 +867,7 @@ Result<CalibrationRecord> run_verify(const ProcedureEnv& env, const ProcedureOpt
     const Face face = *pose->face;
     note_quantisation(session, pose->noise_g);
     const std::size_t samples = session.samples_for(pose->noise_g);
-    auto stats = measure(ctx, samples, "measuring the residual");
+    auto stats = measure(ctx, samples, "measuring the residual", pose->settled);
     if (!stats) {
         return session.fail(stats.error());
     }

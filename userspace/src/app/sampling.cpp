@@ -63,6 +63,8 @@ StillnessConfig stillness_config(const SamplingContext& ctx) {
 Result<SampleStats> measure(const SamplingContext& ctx, std::size_t count, std::string_view what,
                             SampleStats already) {
     if (already.count() >= count) {
+        // Still said, so that a station reading the output sees every measurement end.
+        ctx.feedback.progress(what, already.count(), already.count());
         return already;
     }
     SampleStats total = already;
