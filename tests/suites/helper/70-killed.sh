@@ -15,15 +15,6 @@ CTRL_REG4=45 # written when a capture starts: the buffer is being enabled
 OFF_X=47
 OFF_Z=49
 
-# stalling IDX: the model's stall window is open.
-stalling() {
-	case $(sim_get "$1" stall_after_write) in
-	"stalling 0") return 1 ;;
-	stalling*) return 0 ;;
-	esac
-	return 1
-}
-
 # signalled_run SIGNAL REG ARGS...: runs the helper on part IDX, sends it SIGNAL once
 # REG's write has opened a stall, and sets KILL_RC to its exit status (137 when a KILL
 # landed mid-run) and KILL_LOG to its output.

@@ -214,3 +214,13 @@ mainline_detach_pair() {
 	modprobe -r mma8452
 	sim_unload
 }
+
+# stalling IDX: the stall the model opened at a register write (stall_after_write) is on:
+# every transfer waits for it to end.
+stalling() {
+	case $(sim_get "$1" stall_after_write) in
+	"stalling 0") return 1 ;;
+	stalling*) return 0 ;;
+	esac
+	return 1
+}
