@@ -26,3 +26,7 @@ check_fail "the next run leaves no unfinished-run journal" \
 	sh -c "ls '$STORE'/*.unfinished-run.json"
 check_eq "the store holds the registers the next run wrote" "$(off_regs 0)" \
 	"$(store_lsb "$(store_file)") "
+# Its registers are the old ones again (the board is back at its factory offset), but the
+# file must be a new save: its time and run differ.
+check_fail "the next run saved a new file" \
+	test "$(cat "$BENCH_STATE/writecut.sha")" = "$(sha256sum <"$(store_file)" | cut -d' ' -f1)"

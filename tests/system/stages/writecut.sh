@@ -26,12 +26,21 @@ if ! wait_for 60 stalling 0; then
 	sed 's/^/#   /' /tmp/writecut.out | tail -n 6
 	exit 1
 fi
-check_fail "the registers written are not the saved ones" \
-	test "$(off_regs 0)" = "$(cat "$BENCH_STATE/writecut.saved") "
+# 30 mg is 15.4 LSB of 1.953 mg: each register moved by 14 to 17 LSB against the shift.
+moved() {
+	set -- $(cat "$BENCH_STATE/writecut.saved") $(off_regs 0)
+	[ $# -eq 6 ] || return 1
+	[ $(($4 - $1)) -le -14 ] && [ $(($4 - $1)) -ge -17 ] &&
+		[ $(($5 - $2)) -ge 14 ] && [ $(($5 - $2)) -le 17 ] &&
+		[ $(($6 - $3)) -le -14 ] && [ $(($6 - $3)) -ge -17 ]
+}
+check "flat wrote registers 14 to 17 LSB from the saved ones, against the 30 mg shift" moved
 check_eq "the store file is not rewritten yet" "$(cat "$BENCH_STATE/writecut.sha")" \
 	"$(sha256sum <"$file" | cut -d' ' -f1)"
 log "cut with OFF $(off_regs 0)written, $(cat "$BENCH_STATE/writecut.saved") saved"
 # Nothing is synced here: what reaches the disk is what the helper itself made durable.
 echo "# bench-cut-now"
-# The host cuts the power on that line; a guest still here after it fails the boot.
+# The host cuts the power on that line: a guest still here did not lose it.
 sleep 600
+not_ok "the host cut the power" "still running 600 s after asking"
+exit 1
