@@ -2,7 +2,7 @@
 # through AN4069's own procedure and through iio-accel-cal's modes. Prints one
 # "# result ..." line per board and method. The host's run script prepends BOARDS
 # (boards per part for flat, default 100) and MODE_BOARDS (for each tilted-table and
-# six-position mode, the first MODE_BOARDS of them, default 30).
+# six-position mode, the first MODE_BOARDS of them, default 30), PARTS and FIRST_BOARD.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
 # common.inc brings the board generator, tests/lib/boards.sh.
@@ -10,6 +10,8 @@
 
 BOARDS=${BOARDS:-100}
 MODE_BOARDS=${MODE_BOARDS:-30}
+PARTS=${PARTS:-8451 8452 8453}
+FIRST_BOARD=${FIRST_BOARD:-1}
 # BUDGET_S (0: none): guest seconds for the whole run; each part stops starting boards
 # when the next would not fit in its third, and the verdicts count what ran.
 BUDGET_S=${BUDGET_S:-0}
@@ -137,14 +139,22 @@ log_device_s() {
 # result METHOD PARAMS RC WALL_S "DEVICE_S [WAIT_S]" [EXTRA...]: one result line for the
 # board in part 0 (the helper's) or, for the note, part 1; device time per pose.
 result() {
-	local _m=$1 _params=$2 _rc=$3 _wall=$4 _dev=${5%% *} _wait=0 _idx=0 _t _l
+	local _m=$1 _params=$2 _rc=$3 _wall=$4 _dev=${5%% *} _wait= _idx=0 _t _l
 	case $5 in *' '*) _wait=${5#* } ;; esac
 	shift 5
+	# A failed helper run says why in its last lines (every run writes /tmp/bench.out).
+	case $_rc:$_m in
+	0:* | *:note*) ;;
+	*)
+		log "mma$part board $board: $_m exited $_rc; the helper's last lines:"
+		tail -n 4 /tmp/bench.out | sed 's/^/#   /'
+		;;
+	esac
 	case $_m in note*) _idx=1 ;; esac
 	_t=$(sim_get $_idx truth_offset_ug)
 	_l=$(level_reading "$_params" $_t)
 	set -- $_t $_l "$@"
-	echo "# result method=$_m part=$part board=$board x=$1 y=$2 z=$3 lx=$4 ly=$5 lz=$6 rc=$_rc wall_s=$_wall device_s=$_dev wait_s=$_wait reach=$reach ${7:+$7}"
+	echo "# result method=$_m part=$part board=$board x=$1 y=$2 z=$3 lx=$4 ly=$5 lz=$6 rc=$_rc wall_s=$_wall device_s=$_dev ${_wait:+wait_s=$_wait }reach=$reach ${7:+$7}"
 }
 
 elapsed() { awk -v a="$1" -v b="$(now_s)" 'BEGIN { printf "%.2f\n", b - a }'; }
@@ -249,10 +259,17 @@ run_six_fixture() {
 
 # Operator mode as 30-six-operator.sh turns the board: each face until the helper says
 # it is averaging it, then a pose that is no face for two of its stillness windows.
+# That pose is a diagonal, 0.577 g on each axis, in the octant the board's offsets pull
+# towards 0: on the other side a tail board's -157 mg on Y read -0.734 g, a face to the
+# helper (at least 0.69 g vertical, at most 0.59 g on the others, which a face 20
+# degrees off with offsets at the register's reach needs), and the turn to the next
+# face then showed as motion on it.
 run_six_operator() {
-	local _t0 _rc _pid _face _n
+	local _t0 _rc _pid _face _n _between
 	rm -f /tmp/bench.jsonl
-	sim_set 0 orientation 577350 577350 577350
+	set -- $(board_params "$params" bias)
+	_between="$(($1 > 0 ? -577350 : 577350)) $(($2 > 0 ? -577350 : 577350)) $(($3 > 0 ? -577350 : 577350))"
+	sim_set 0 orientation $_between
 	_t0=$(now_s)
 	"$CAL" --store "$STORE" --limits "$LIMITS" -d "mma$part" --log /tmp/bench.jsonl \
 		--timeout 60 six >/tmp/bench.out 2>&1 &
@@ -260,7 +277,7 @@ run_six_operator() {
 	for _face in +Z -X +Y -Z +X -Y; do
 		sim_set 0 orientation $(face_gravity "$faces" "$_face")
 		wait_for 40 grep -q "averaging face $_face: " /tmp/bench.out || break
-		sim_set 0 orientation 577350 -577350 577350
+		sim_set 0 orientation $_between
 		_n=$(sim_counter 0 samples_generated)
 		wait_for 5 tilt_seen 0 "$_n" || break
 	done
@@ -271,7 +288,7 @@ run_six_operator() {
 	result six-operator "$params" $_rc "$(elapsed "$_t0")" "$(log_device_s /tmp/bench.jsonl 6)"
 }
 
-for part in 8451 8452 8453; do
+for part in $PARTS; do
 	sim_load parts="$part,$part" addrs=$HELPER_ADDR,$NOTE_ADDR client_names="mma$part,bench-bare" ||
 		exit 1
 	modprobe mma845x_i2c || { not_ok "load mma845x_i2c" "modprobe failed"; exit 1; }
@@ -283,7 +300,7 @@ for part in 8451 8452 8453; do
 	# What every helper run must put back, as the first board found it.
 	user_setup="$(cat "$DEV/in_accel_scale") $(cat "$DEV/in_accel_sampling_frequency")"
 	leaks=0
-	board=1
+	board=$FIRST_BOARD
 	t_part=$(now_s)
 	while [ "$board" -le "$BOARDS" ]; do
 		# a board through every mode takes about 55 s of guest time, one through the
