@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds (or reuses) the bench's debug kernel, amd64-6.1-debug: Debian's linux-source of
-# the 6.1 series the bench boots, x86_64_defconfig with tests/debug-kernel/debug.config
-# merged over it (lockdep, KASAN, kmemleak, UBSAN, failslab, and what the bench loads).
+# the 6.1 series the bench boots, tinyconfig with tests/debug-kernel/debug.config merged
+# over it (lockdep, KASAN, kmemleak, UBSAN, failslab, and what the bench's guests use).
 #
 #   scripts/debug-kernel.sh          build unless cached; prints the cache entry
 #
@@ -18,7 +18,8 @@ cache=${MMA845X_CACHE:-$top/.cache}
 name=amd64-6.1-debug
 src_pkg=linux-source-6.1
 src_version=6.1.194-1
-base=x86_64_defconfig
+# Everything off but what the fragment asks for.
+base=tinyconfig
 fragment=$top/tests/debug-kernel/debug.config
 release=$(kernel_release "$name")
 jobs=${DEBUG_KERNEL_JOBS:-2}
@@ -30,7 +31,7 @@ die() {
 
 # Bump the recipe number when the build steps below change what lands in the entry.
 key=$( {
-	echo "recipe 1 $src_pkg=$src_version $base $release"
+	echo "recipe 2 $src_pkg=$src_version $base $release"
 	cat "$fragment"
 } | sha256sum | cut -c1-16)
 store=$cache/debug-kernel
@@ -74,7 +75,7 @@ build() {
 	nice -n 19 make -C "$kdir" -j"$jobs" "$@"
 }
 
-build -s "$base"
+build -s "$base" >/dev/null
 # merge_config only warns about a line it could not keep (an unmet dependency, an
 # unknown name): the build stops on any.
 (cd "$kdir" && scripts/kconfig/merge_config.sh -m .config "$fragment" >/dev/null)
