@@ -11,6 +11,9 @@
 BOARDS=${BOARDS:-100}
 MODE_BOARDS=${MODE_BOARDS:-30}
 PARTS=${PARTS:-8451 8452 8453}
+# MODES: which of the boards' modes run beyond the level note and flat: tilt, flip,
+# six-fixture, six-operator, or all.
+MODES=${MODES:-all}
 FIRST_BOARD=${FIRST_BOARD:-1}
 # BUDGET_S (0: none): guest seconds for the whole run; each part stops starting boards
 # when the next would not fit in its third, and the verdicts count what ran.
@@ -288,6 +291,11 @@ run_six_operator() {
 	result six-operator "$params" $_rc "$(elapsed "$_t0")" "$(log_device_s /tmp/bench.jsonl 6)"
 }
 
+want() {
+	case " $MODES " in *" all "* | *" $1 "*) return 0 ;; esac
+	return 1
+}
+
 for part in $PARTS; do
 	sim_load parts="$part,$part" addrs=$HELPER_ADDR,$NOTE_ADDR client_names="mma$part,bench-bare" ||
 		exit 1
@@ -331,12 +339,16 @@ for part in $PARTS; do
 			set -- $tilt
 			turned="$((-$1)) $((-$2)) $3"
 			faces=$(face_tilts "$seed")
-			fresh
-			sim_set 1 orientation $tilt
-			sim_set 0 orientation $tilt
-			run_note note-tilt
-			run_flat flat-tilt
-			if [ "$FLIP" = 1 ]; then
+			if want tilt; then
+				fresh
+				sim_set 1 orientation $tilt
+				sim_set 0 orientation $tilt
+				run_note note-tilt
+				run_flat flat-tilt
+			fi
+			if ! want flip; then
+				:
+			elif [ "$FLIP" = 1 ]; then
 				fresh
 				run_flip_fixture
 				fresh
@@ -345,10 +357,14 @@ for part in $PARTS; do
 				not_run flip-fixture "iio-accel-cal has no flat --flip"
 				not_run flip-operator "iio-accel-cal has no flat --flip"
 			fi
-			fresh
-			run_six_fixture
-			fresh
-			run_six_operator
+			if want six-fixture; then
+				fresh
+				run_six_fixture
+			fi
+			if want six-operator; then
+				fresh
+				run_six_operator
+			fi
 		fi
 		board=$((board + 1))
 	done
