@@ -3,12 +3,14 @@
 #include <map>
 #include <random>
 
+#include <fmt/format.h>
 #include <catch2/catch_approx.hpp>
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/generators/catch_generators.hpp>
 
 #include "accelcal/conversions.hpp"
 #include "app/procedures.hpp"
+#include "app/sampling.hpp"
 #include "device/fake_device.hpp"
 
 using namespace accelcal;
@@ -823,4 +825,48 @@ TEST_CASE("flat --flip refuses a pose 2 without pose 1, a turned face and a lean
     CHECK(leaning->record.failure.find("leans") != std::string::npos);
     CHECK(bench.device.calibbias_history.empty());
     CHECK(bench.persisted == 0);
+}
+
+namespace {
+
+// Keeps every progress report: what, done and total.
+class ProgressRecorder : public Feedback {
+  public:
+    std::vector<std::string> reports;
+    void prompt(std::string_view) override {}
+    void status(std::string_view) override {}
+    void progress(std::string_view what, std::size_t done, std::size_t total) override {
+        reports.push_back(fmt::format("{} {}/{}", what, done, total));
+    }
+};
+
+}  // namespace
+
+TEST_CASE("every measurement reports its end, even one its still windows already complete",
+          "[procedures][feedback]") {
+    using namespace std::chrono_literals;
+    FakeDevice device(14, 5);
+    ProgressRecorder feedback;
+    CancelToken cancel;
+    const SamplingContext ctx{device, feedback, cancel, 4096, 0.01, 1000ms, 16};
+    SampleStats settled;
+    for (int i = 0; i < 40; ++i) {
+        settled.add(Vec3{0.0, 0.0, 1.0});
+    }
+
+    // A station waits for "averaging face +Z: N samples" to know the face is done.
+    auto complete = measure(ctx, 32, "averaging face +Z", settled);
+    REQUIRE(complete.ok());
+    CHECK(complete->count() == 40);
+    CHECK(device.samples_taken() == 0);
+    REQUIRE(feedback.reports.size() == 1);
+    CHECK(feedback.reports[0] == "averaging face +Z 40/40");
+
+    feedback.reports.clear();
+    auto topped_up = measure(ctx, 100, "averaging face -Z", settled);
+    REQUIRE(topped_up.ok());
+    CHECK(topped_up->count() == 100);
+    CHECK(device.samples_taken() >= 60);
+    REQUIRE_FALSE(feedback.reports.empty());
+    CHECK(feedback.reports.back() == "averaging face -Z 100/100");
 }

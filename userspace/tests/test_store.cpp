@@ -89,17 +89,17 @@ TEST_CASE("six-position state round trip", "[store]") {
     s.serial = "SN12";
     s.as_found_lsb = {4, 0, -2};
     s.counts_per_g = 4096;
-    s.part_reading_g[face_index({Axis::x, -1})] = Vec3{-0.99, 0.01, 0.02};
-    s.noise_g[face_index({Axis::x, -1})] = {0.001, 0.001, 0.002};
-    s.samples[face_index({Axis::x, -1})] = 300;
+    s.faces.part_reading_g[face_index({Axis::x, -1})] = Vec3{-0.99, 0.01, 0.02};
+    s.faces.noise_g[face_index({Axis::x, -1})] = {0.001, 0.001, 0.002};
+    s.faces.samples[face_index({Axis::x, -1})] = 300;
     auto back = decode_six_state(encode_six_state(s), "i2c-3-0x1c");
     REQUIRE(back.ok());
     CHECK(back->as_found_lsb == Triple{4, 0, -2});
     CHECK(back->serial == "SN12");
     CHECK(back->counts_per_g == 4096);
-    CHECK(back->part_reading_g[face_index({Axis::x, -1})].has_value());
-    CHECK_FALSE(back->part_reading_g[face_index({Axis::x, +1})].has_value());
-    CHECK(back->samples[face_index({Axis::x, -1})] == 300);
+    CHECK(back->faces.part_reading_g[face_index({Axis::x, -1})].has_value());
+    CHECK_FALSE(back->faces.part_reading_g[face_index({Axis::x, +1})].has_value());
+    CHECK(back->faces.samples[face_index({Axis::x, -1})] == 300);
     CHECK_FALSE(decode_six_state(encode_six_state(s), "other").ok());
     CHECK_FALSE(decode_six_state(encode_calibration(sample_calibration()), "label-imu0").ok());
 }
@@ -108,11 +108,11 @@ TEST_CASE("flip's pose 1 and six's faces never read each other's file", "[store]
     SixPositionState s;
     s.store_key = "i2c-3-0x1c";
     s.counts_per_g = 4096;
-    s.part_reading_g[face_index({Axis::z, +1})] = Vec3{0.03, -0.01, 1.01};
+    s.faces.part_reading_g[face_index({Axis::z, +1})] = Vec3{0.03, -0.01, 1.01};
     const std::string flip_text = encode_six_state(s, PoseStateKind::flip);
     auto back = decode_six_state(flip_text, "i2c-3-0x1c", PoseStateKind::flip);
     REQUIRE(back.ok());
-    CHECK(back->part_reading_g[face_index({Axis::z, +1})].has_value());
+    CHECK(back->faces.part_reading_g[face_index({Axis::z, +1})].has_value());
     CHECK_FALSE(decode_six_state(flip_text, "i2c-3-0x1c").ok());
     CHECK_FALSE(decode_six_state(encode_six_state(s), "i2c-3-0x1c", PoseStateKind::flip).ok());
 }

@@ -79,13 +79,13 @@ TEST_CASE("six-position state is kept and cleared", "[store][files]") {
     SixPositionState s;
     s.store_key = "dev-a";
     s.counts_per_g = 1024;
-    s.part_reading_g[0] = Vec3{1.0, 0.0, 0.0};
-    s.samples[0] = 100;
+    s.faces.part_reading_g[0] = Vec3{1.0, 0.0, 0.0};
+    s.faces.samples[0] = 100;
     REQUIRE(store.save_six_state(s).ok());
     auto back = store.load_six_state("dev-a");
     REQUIRE(back.ok());
     REQUIRE(back->has_value());
-    CHECK((*back)->part_reading_g[0].has_value());
+    CHECK((*back)->faces.part_reading_g[0].has_value());
     REQUIRE(store.clear_six_state("dev-a").ok());
     CHECK_FALSE(store.load_six_state("dev-a")->has_value());
 }

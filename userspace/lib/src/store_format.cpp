@@ -161,13 +161,14 @@ std::string encode_six_state(const SixPositionState& s, PoseStateKind kind) {
     nlohmann::json faces = nlohmann::json::object();
     for (const Face& face : all_faces) {
         const std::size_t i = face_index(face);
-        if (!s.part_reading_g[i]) {
+        if (!s.faces.part_reading_g[i]) {
             continue;
         }
-        const Vec3& r = *s.part_reading_g[i];
-        faces[face.name()] = {{"part_reading_g", {r[0], r[1], r[2]}},
-                              {"noise_g", {s.noise_g[i][0], s.noise_g[i][1], s.noise_g[i][2]}},
-                              {"samples", s.samples[i]}};
+        const Vec3& r = *s.faces.part_reading_g[i];
+        faces[face.name()] = {
+            {"part_reading_g", {r[0], r[1], r[2]}},
+            {"noise_g", {s.faces.noise_g[i][0], s.faces.noise_g[i][1], s.faces.noise_g[i][2]}},
+            {"samples", s.faces.samples[i]}};
     }
     nlohmann::json payload{
         {"store_key", s.store_key},
@@ -216,12 +217,12 @@ Result<SixPositionState> decode_six_state(std::string_view text, std::string_vie
         if (!noise) {
             return noise.error();
         }
-        s.part_reading_g[i] = *reading;
-        s.noise_g[i] = *noise;
+        s.faces.part_reading_g[i] = *reading;
+        s.faces.noise_g[i] = *noise;
         if (!entry.contains("samples") || !entry["samples"].is_number_unsigned()) {
             return make_error(ErrorKind::store, fmt::format("face {}: no sample count", name));
         }
-        s.samples[i] = entry["samples"].get<std::size_t>();
+        s.faces.samples[i] = entry["samples"].get<std::size_t>();
     }
     return s;
 }

@@ -619,7 +619,7 @@ class Command {
         if (state && *state) {
             nlohmann::json faces = nlohmann::json::array();
             for (const Face& f : all_faces) {
-                if ((**state).part_reading_g[face_index(f)]) {
+                if ((**state).faces.part_reading_g[face_index(f)]) {
                     faces.push_back(f.name());
                 }
             }

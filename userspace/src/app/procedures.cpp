@@ -177,6 +177,13 @@ class Session {
     double device_time_s() const { return seconds(counts_->taken); }
     double waiting_time_s() const { return seconds(counts_->waiting); }
 
+    // Every record leaves with the notes and how long the device was sampled.
+    void account(CalibrationRecord& record) const {
+        record.notes = final_notes();
+        record.device_time_s = device_time_s();
+        record.waiting_time_s = waiting_time_s();
+    }
+
     CalibrationRecord new_record(const std::string& procedure) const {
         CalibrationRecord record;
         record.procedure = procedure;
@@ -315,9 +322,7 @@ std::string failed_checks(const std::vector<LimitCheck>& checks) {
 Result<CalibrationRecord> conclude(Session& session, const Persist& persist,
                                    CalibrationRecord record) {
     record.pass = all_pass(record.checks);
-    record.notes = session.final_notes();
-    record.device_time_s = session.device_time_s();
-    record.waiting_time_s = session.waiting_time_s();
+    session.account(record);
     if (!record.pass) {
         if (record.failure.empty()) {
             record.failure = failed_checks(record.checks);
@@ -341,9 +346,7 @@ Result<CalibrationRecord> conclude(Session& session, const Persist& persist,
 // noise can fail it.
 Result<CalibrationRecord> conclude_kept_step(Session& session, const Limits& limits,
                                              CalibrationRecord record, std::string note) {
-    record.notes = session.final_notes();
-    record.device_time_s = session.device_time_s();
-    record.waiting_time_s = session.waiting_time_s();
+    session.account(record);
     record.notes.push_back(std::move(note));
     record.checks =
         check_limits(Measurements{{}, record.noise_g, std::nullopt, std::nullopt}, limits);
@@ -565,15 +568,9 @@ Result<CalibrationRecord> run_flat_kind(const ProcedureEnv& env, const Procedure
     return conclude(session, persist, std::move(record));
 }
 
-struct SixProgress {
-    SixFaceReadings part_readings;
-    std::array<Vec3, 6> noise{};
-    std::array<std::size_t, 6> samples{};
-};
-
 // The per-sample noise of the faces measured so far, pooled within each face (the faces'
 // means differ by a g), on the noisiest axis; none before the first face.
-std::optional<double> pooled_noise_g(const SixProgress& progress) {
+std::optional<double> pooled_noise_g(const MeasuredFaces& progress) {
     Vec3 weighted_variance{};
     std::size_t degrees_of_freedom = 0;
     for (std::size_t i = 0; i < progress.samples.size(); ++i) {
@@ -583,7 +580,7 @@ std::optional<double> pooled_noise_g(const SixProgress& progress) {
         // Each face's deviation is about its own mean: n - 1 degrees of freedom.
         const std::size_t dof = progress.samples[i] - 1;
         for (std::size_t axis = 0; axis < 3; ++axis) {
-            const double sigma = progress.noise[i][axis];
+            const double sigma = progress.noise_g[i][axis];
             weighted_variance[axis] += static_cast<double>(dof) * sigma * sigma;
         }
         degrees_of_freedom += dof;
@@ -596,12 +593,12 @@ std::optional<double> pooled_noise_g(const SixProgress& progress) {
     return std::sqrt(worst / static_cast<double>(degrees_of_freedom));
 }
 
-SixProgress progress_of(const SixPositionState& state) {
-    SixProgress progress;
-    progress.part_readings = state.part_reading_g;
-    progress.noise = state.noise_g;
-    progress.samples = state.samples;
-    return progress;
+// The samples a six-position face takes. A few still windows' noise floor is off by a
+// tenth either way: it sizes only the first face, and each face after it is sized from the
+// noise of every sample measured so far.
+std::size_t six_face_samples(const Session& session, const MeasuredFaces& measured,
+                             double window_noise_g) {
+    return session.samples_for(pooled_noise_g(measured).value_or(window_noise_g));
 }
 
 std::vector<Face> remaining_faces(const SixFaceReadings& readings) {
@@ -617,19 +614,19 @@ std::vector<Face> remaining_faces(const SixFaceReadings& readings) {
 // All six faces measured: solve, write, verify on the face the board lies on now.
 Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOptions& options,
                                      const Persist& persist, Session& session,
-                                     const SixProgress& progress, std::optional<Face> current_face,
-                                     CalibrationRecord record) {
+                                     const MeasuredFaces& progress,
+                                     std::optional<Face> current_face, CalibrationRecord record) {
     const SamplingContext ctx = session.sampling();
-    auto solution = solve_six_position(progress.part_readings);
+    auto solution = solve_six_position(progress.part_reading_g);
     if (!solution) {
         return session.fail(solution.error());
     }
     record.six = *solution;
     std::vector<Orientation> orientations;
     for (const Face& face : all_faces) {
-        orientations.push_back({face.gravity(), *progress.part_readings[face_index(face)]});
+        orientations.push_back({face.gravity(), *progress.part_reading_g[face_index(face)]});
         for (std::size_t i = 0; i < 3; ++i) {
-            record.noise_g[i] = std::max(record.noise_g[i], progress.noise[face_index(face)][i]);
+            record.noise_g[i] = std::max(record.noise_g[i], progress.noise_g[face_index(face)][i]);
         }
     }
     if (auto fit = fit_linear_model(orientations); fit) {
@@ -680,7 +677,7 @@ Result<CalibrationRecord> finish_six(const ProcedureEnv& env, const ProcedureOpt
     // What the verify face reads apart from the offset comes from that face's own average,
     // not from 1 g times the sensitivity: its horizontal axes also carry cross-axis coupling
     // and the fixture's tilt, which cancel across the six faces but not on one.
-    const Vec3 expected = *progress.part_readings[face_index(face)] - part_offset;
+    const Vec3 expected = *progress.part_reading_g[face_index(face)] - part_offset;
     const std::size_t samples = record.samples_per_face;
     const double noise_g = std::max({record.noise_g[0], record.noise_g[1], record.noise_g[2]});
     OffsetEstimate estimate(part_offset, {0, 0, 0}, samples);
@@ -746,15 +743,14 @@ Result<MeasuredPose> measure_flip_pose(const ProcedureOptions& options, Session&
 
 void keep_pose(SixPositionState& state, const MeasuredPose& measured) {
     const std::size_t i = face_index(measured.pose.face);
-    state.part_reading_g[i] = measured.pose.part_reading_g;
-    state.noise_g[i] = measured.stats.stddev();
-    state.samples[i] = measured.stats.count();
+    state.faces.keep(i, measured.pose.part_reading_g, measured.stats.stddev(),
+                     measured.stats.count());
 }
 
 // The face whose slot holds the kept pose 1, if any.
 std::optional<Face> kept_face(const SixPositionState& state) {
     for (const Face& face : all_faces) {
-        if (state.part_reading_g[face_index(face)]) {
+        if (state.faces.part_reading_g[face_index(face)]) {
             return face;
         }
     }
@@ -897,9 +893,7 @@ Result<CalibrationRecord> run_verify(const ProcedureEnv& env, const ProcedureOpt
         Measurements{record.part_offset_g, record.noise_g, record.residual_g, std::nullopt},
         options.limits);
     record.pass = all_pass(record.checks);
-    record.notes = session.final_notes();
-    record.device_time_s = session.device_time_s();
-    record.waiting_time_s = session.waiting_time_s();
+    session.account(record);
     if (auto done = session.complete(); !done) {
         return done.error();
     }
@@ -914,10 +908,10 @@ Result<CalibrationRecord> run_six_operator(const ProcedureEnv& env, const Proced
     }
     Session& session = *begun;
     const SamplingContext ctx = session.sampling();
-    SixProgress progress;
+    MeasuredFaces progress;
     CalibrationRecord record = session.new_record("six");
     while (true) {
-        const std::vector<Face> remaining = remaining_faces(progress.part_readings);
+        const std::vector<Face> remaining = remaining_faces(progress.part_reading_g);
         if (remaining.empty()) {
             break;
         }
@@ -929,7 +923,7 @@ Result<CalibrationRecord> run_six_operator(const ProcedureEnv& env, const Proced
             if (!p.face) {
                 return "a face up (the board is between faces)";
             }
-            if (progress.part_readings[face_index(*p.face)]) {
+            if (progress.part_reading_g[face_index(*p.face)]) {
                 return fmt::format("{} is done; turn it to {}", p.face->name(),
                                    face_list(remaining));
             }
@@ -938,14 +932,10 @@ Result<CalibrationRecord> run_six_operator(const ProcedureEnv& env, const Proced
         if (!pose) {
             return session.fail(pose.error());
         }
-        const std::optional<double> measured_noise_g = pooled_noise_g(progress);
-        if (!measured_noise_g) {
+        if (!pooled_noise_g(progress)) {
             note_quantisation(session, pose->noise_g);
         }
-        // A few windows' noise floor is off by a tenth either way, and sized from it the
-        // first face's count is; the faces after it are sized from the noise of every
-        // sample measured so far.
-        const std::size_t samples = session.samples_for(measured_noise_g.value_or(pose->noise_g));
+        const std::size_t samples = six_face_samples(session, progress, pose->noise_g);
         record.samples_per_face = std::max(record.samples_per_face, samples);
         const Face face = *pose->face;
         env.feedback.status(fmt::format("{} is up and still: measuring", face.name()));
@@ -961,9 +951,8 @@ Result<CalibrationRecord> run_six_operator(const ProcedureEnv& env, const Proced
                 fmt::format("the board left face {} while it was measured", face.name())));
         }
         const std::size_t i = face_index(face);
-        progress.part_readings[i] = remove_register_offset(stats->mean(), session.as_found());
-        progress.noise[i] = stats->stddev();
-        progress.samples[i] = stats->count();
+        progress.keep(i, remove_register_offset(stats->mean(), session.as_found()), stats->stddev(),
+                      stats->count());
         record.faces.push_back(face_average(face, *stats));
     }
     return finish_six(env, options, persist, session, progress, std::nullopt, std::move(record));
@@ -1002,36 +991,33 @@ Result<FixtureStep> run_six_fixture(const ProcedureEnv& env, const ProcedureOpti
                         pose->face ? pose->face->name() : std::string("no face"), face.name())));
     }
     note_quantisation(session, pose->noise_g);
-    // As in operator mode: the faces kept so far know the noise better than a few windows.
-    const std::optional<double> kept_noise_g = pooled_noise_g(progress_of(*state));
-    const std::size_t samples = session.samples_for(kept_noise_g.value_or(pose->noise_g));
+    const std::size_t samples = six_face_samples(session, state->faces, pose->noise_g);
     auto stats =
         measure(ctx, samples, fmt::format("averaging face {}", face.name()), pose->settled);
     if (!stats) {
         return session.fail(stats.error());
     }
     const std::size_t i = face_index(face);
-    if (state->part_reading_g[i]) {
+    if (state->faces.part_reading_g[i]) {
         session.notes().push_back(fmt::format("face {} measured again", face.name()));
     }
-    state->part_reading_g[i] = remove_register_offset(stats->mean(), session.as_found());
-    state->noise_g[i] = stats->stddev();
-    state->samples[i] = stats->count();
+    state->faces.keep(i, remove_register_offset(stats->mean(), session.as_found()), stats->stddev(),
+                      stats->count());
 
     FixtureStep step;
     step.state = *state;
     CalibrationRecord record = session.new_record("six");
     record.samples_per_face = samples;
-    const SixProgress progress = progress_of(*state);
+    const MeasuredFaces& progress = state->faces;
     for (const Face& f : all_faces) {
         const std::size_t k = face_index(f);
-        if (state->part_reading_g[k]) {
+        if (state->faces.part_reading_g[k]) {
             // Raw averages as read: the part's reading with the registers of that call.
-            record.faces.push_back(FaceAverage{f.name(), *state->part_reading_g[k],
-                                               state->noise_g[k], state->samples[k]});
+            record.faces.push_back(FaceAverage{f.name(), *state->faces.part_reading_g[k],
+                                               state->faces.noise_g[k], state->faces.samples[k]});
         }
     }
-    const std::vector<Face> remaining = remaining_faces(progress.part_readings);
+    const std::vector<Face> remaining = remaining_faces(progress.part_reading_g);
     if (!remaining.empty()) {
         record.procedure = "six --face";
         record.noise_g = stats->stddev();
@@ -1145,9 +1131,9 @@ Result<FixtureStep> run_flat_flip_pose(const ProcedureEnv& env, const ProcedureO
     std::size_t pose1_samples = 0;
     if (const std::optional<Face> face = kept_face(*state)) {
         const std::size_t i = face_index(*face);
-        pose1 = FlipPose{*face, *state->part_reading_g[i]};
-        pose1_noise = state->noise_g[i];
-        pose1_samples = state->samples[i];
+        pose1 = FlipPose{*face, *state->faces.part_reading_g[i]};
+        pose1_noise = state->faces.noise_g[i];
+        pose1_samples = state->faces.samples[i];
         // Kept with the registers taken out, as the state holds it.
         record.faces.push_back(FaceAverage{face->name() + " pose 1", pose1->part_reading_g,
                                            pose1_noise, pose1_samples});

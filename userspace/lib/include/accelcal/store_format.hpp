@@ -1,6 +1,8 @@
 // The contents of the calibration store's files: encoding and validation, no file access.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -31,6 +33,21 @@ std::string encode_calibration(const StoredCalibration& calibration);
 // registers, or belongs to another device than `expected_key`.
 Result<StoredCalibration> decode_calibration(std::string_view text, std::string_view expected_key);
 
+// What has been measured of each face, indexed by face_index: the average with the OFF
+// registers taken out, its per-sample noise and its sample count. Six-position keeps it
+// through one operator run and, in SixPositionState, from one fixture call to the next.
+struct MeasuredFaces {
+    SixFaceReadings part_reading_g{};
+    std::array<Vec3, 6> noise_g{};
+    std::array<std::size_t, 6> samples{};
+
+    void keep(std::size_t face, const Vec3& part_reading, const Vec3& noise, std::size_t count) {
+        part_reading_g[face] = part_reading;
+        noise_g[face] = noise;
+        samples[face] = count;
+    }
+};
+
 // Six-position fixture mode measures one face per command; this carries the faces between them.
 struct SixPositionState {
     std::string store_key;
@@ -40,10 +57,7 @@ struct SixPositionState {
     std::string started_at;
     Triple as_found_lsb{};
     int counts_per_g = 0;
-    // Per face: the average with the OFF registers taken out, its noise and sample count.
-    std::array<std::optional<Vec3>, 6> part_reading_g{};
-    std::array<Vec3, 6> noise_g{};
-    std::array<std::size_t, 6> samples{};
+    MeasuredFaces faces;
 };
 
 // flat --flip --pose 1 keeps its pose the same way: the slot of the face that was up
