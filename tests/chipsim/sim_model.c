@@ -491,6 +491,12 @@ static void sim_make_sample(struct sim_part *part)
 	}
 	part->hpf_primed = true;
 
+	/*
+	 * Without the FIFO the data registers hold one sample: a reader that had
+	 * not read all three axes of the last one has lost it.
+	 */
+	if (!sim_fifo_on(part) && (part->status & 0x07))
+		part->counters[SIM_CNT_SAMPLES_UNREAD]++;
 	for (axis = 0; axis < SIM_AXES; axis++) {
 		s32 counts = sim_quantize(part, hpf_out ? hp[axis] : lp[axis]);
 

@@ -59,9 +59,11 @@ check_eq "data-ready trigger is the default" mma8451-dev0 "$(cat "$DEV/trigger/c
 sim_set 0 reset_counters 1
 check "triggered capture runs" capture $SECONDS_RUN /tmp/trig.bin
 check_capture triggered /tmp/trig.bin 2 4096
-# One interrupt per sample under TCG on a shared host misses some: they must be
-# reported (above), and bounded.
-check_range "triggered: at least 3/4 of the samples arrived" $((CAP_GENERATED * 3 / 4)) "$CAP_GENERATED" "$n"
+# One interrupt per sample under TCG on a shared host misses some, each one replaced in
+# the data registers before it was read: the model counts those (samples_unread). Every
+# other sample must arrive, less the 40 of slack around the enable and disable.
+check_range "triggered: every sample is in the buffer or was replaced unread in the part ($CAP_UNREAD)" \
+	$((CAP_GENERATED - CAP_UNREAD - 40)) "$CAP_GENERATED" "$n"
 log "triggered: $(sim_counter 0 irqs_int1) interrupts, $(sim_counter 0 transfers) transfers"
 
 check "no trigger selects the FIFO" sh -c "echo > $DEV/trigger/current_trigger"

@@ -77,12 +77,14 @@ counter() {
 # capture SECONDS FILE: runs the buffer for SECONDS, then saves every scan it holds
 # to FILE in one read (the buffer must be long enough for the whole run).
 # CAP_GENERATED: samples the model made meanwhile, CAP_OVERWRITTEN: the model's FIFO
-# losses, CAP_OVERRUNS: the losses the driver reported, CAP_SLIPPED: conversions the
+# losses, CAP_UNREAD: samples lost with the FIFO off (replaced before all three axes
+# were read), CAP_OVERRUNS: the losses the driver reported, CAP_SLIPPED: conversions the
 # model skipped while the guest stalled, CAP_ELAPSED: guest seconds around it all.
 capture() {
 	rm -f "$2"
 	read -r _r0 <"$DEV/buffer/overruns"
 	_o0=$(counter samples_overwritten)
+	_u0=$(counter samples_unread)
 	read -r _t0 _ </proc/uptime
 	_s0=$(counter samples_slipped)
 	_g0=$(counter samples_generated)
@@ -97,6 +99,7 @@ capture() {
 	# /proc/uptime counts whole hundredths: the span may be 0.01 s longer
 	CAP_ELAPSED=$(awk -v a="$_t0" -v b="$_t1" 'BEGIN { printf "%.2f", b - a + 0.01 }')
 	CAP_OVERWRITTEN=$(($(counter samples_overwritten) - _o0))
+	CAP_UNREAD=$(($(counter samples_unread) - _u0))
 	read -r _r1 <"$DEV/buffer/overruns"
 	CAP_OVERRUNS=$((_r1 - _r0))
 	_avail=$(cat "$DEV/buffer/data_available") || return 1
