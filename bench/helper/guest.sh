@@ -261,17 +261,12 @@ run_six_fixture() {
 }
 
 # Operator mode as 30-six-operator.sh turns the board: each face until the helper says
-# it is averaging it, then a pose that is no face for two of its stillness windows.
-# That pose is a diagonal, 0.577 g on each axis, in the octant the board's offsets pull
-# towards 0: on the other side a tail board's -157 mg on Y read -0.734 g, a face to the
-# helper (at least 0.69 g vertical, at most 0.59 g on the others, which a face 20
-# degrees off with offsets at the register's reach needs), and the turn to the next
-# face then showed as motion on it.
+# it is averaging it, then a pose that is no face for two of its stillness windows
+# (between_faces, boards.sh).
 run_six_operator() {
 	local _t0 _rc _pid _face _n _between
 	rm -f /tmp/bench.jsonl
-	set -- $(board_params "$params" bias)
-	_between="$(($1 > 0 ? -577350 : 577350)) $(($2 > 0 ? -577350 : 577350)) $(($3 > 0 ? -577350 : 577350))"
+	_between=$(between_faces "$params")
 	sim_set 0 orientation $_between
 	_t0=$(now_s)
 	"$CAL" --store "$STORE" --limits "$LIMITS" -d "mma$part" --log /tmp/bench.jsonl \

@@ -125,3 +125,14 @@ face_gravity() {
 		[ "$_f" = "$2" ] && echo "$_x $_y $_z"
 	done
 }
+
+# between_faces PARAMS: the gravity "GX GY GZ" of a pose that is no face, for a simulated
+# operator to hold between two faces: a diagonal, 0.577 g on each axis, in the octant the
+# board's offsets pull towards 0. On the other side a board's offset adds to it: a tail
+# board's -157 mg on Y read -0.734 g there, a face to the helper (at least 0.69 g vertical,
+# at most 0.59 g on the others, which a face 20 degrees off with offsets at the register's
+# reach needs), and the turn to the next face then showed as motion on it.
+between_faces() {
+	set -- $(board_params "$1" bias)
+	echo "$(($1 > 0 ? -577350 : 577350)) $(($2 > 0 ? -577350 : 577350)) $(($3 > 0 ? -577350 : 577350))"
+}

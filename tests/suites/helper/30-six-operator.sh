@@ -10,11 +10,12 @@
 plan 19
 
 operator_part() { # part idx seed
-	local part=$1 idx=$2 seed=$3 tag="mma$1 six operator" n_face pid face tilted rc faces
+	local part=$1 idx=$2 seed=$3 tag="mma$1 six operator" n_face pid face tilted rc faces between
 	local op=/tmp/op.$1.log
 	board_up "$idx" "$seed" "$tag"
 	faces=$(face_tilts "$seed")
-	sim_set "$idx" orientation 577350 577350 577350
+	between=$(between_faces "$BOARD")
+	sim_set "$idx" orientation $between
 	# Per face two fifths of flat's default count: the offsets average four faces
 	# (six_samples, common.inc).
 	n_face=$(six_samples "$idx" "$part" 1)
@@ -25,10 +26,11 @@ operator_part() { # part idx seed
 		sim_set "$idx" orientation $(face_gravity "$faces" "$face")
 		wait_for 40 grep -q "averaging face $face: " "$op" ||
 			not_ok "$tag: the helper measured $face" "no progress line for $face"
-		# Turning to the next face passes through no face at all: held for two of the
-		# helper's stillness windows (64 samples each at its 800 Hz) on the model's
-		# clock, so at least one whole window shows no face however slow the guest.
-		sim_set "$idx" orientation 577350 -577350 577350
+		# Turning to the next face passes through no face at all (between_faces,
+		# boards.sh): held for two of the helper's stillness windows (64 samples each at
+		# its 800 Hz) on the model's clock, so at least one whole window shows no face
+		# however slow the guest.
+		sim_set "$idx" orientation $between
 		tilted=$(sim_counter "$idx" samples_generated)
 		wait_for 5 tilt_seen "$idx" "$tilted" ||
 			not_ok "$tag: the board was tilted after $face" "fewer than 128 samples in 5 s"
