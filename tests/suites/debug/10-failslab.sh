@@ -3,11 +3,12 @@
 # N = 1, 2, ... until the bind succeeds. Every failed bind must return an error and
 # leave no driver link, IIO device or trigger behind, with no warning in the log; the
 # bind that succeeds gives a working device, the modules come out, and kmemleak finds
-# nothing the failed binds lost.
+# nothing the failed binds lost. A failure in debugfs under the probe (best effort by
+# the kernel's design) may leave the device bound, and that device must work.
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
-plan 12
+plan 13
 
 FS=/sys/kernel/debug/failslab
 D=/sys/bus/i2c/drivers/mma845x
@@ -46,7 +47,7 @@ echo 2 >"$FS/verbose"
 echo 0 >"$FS/verbose_ratelimit_interval_ms"
 
 n=1
-bad_rc='' left='' warned='' in_probe=0 bound=0 good_in_a_row=0
+bad_rc='' left='' warned='' broken='' in_probe=0 absorbed=0 bound=0 good_in_a_row=0
 while [ $n -le $MAX_N ] && [ $good_in_a_row -lt $RUN_OUT ]; do
 	mark="mma845x-failslab: N=$n."
 	echo "$mark" >/dev/kmsg
@@ -61,9 +62,19 @@ while [ $n -le $MAX_N ] && [ $good_in_a_row -lt $RUN_OUT ]; do
 		# that ignored the error; a failed write here would be one that did not say so.
 		# Past the probe the driver core tolerates some failures (its uevent), which
 		# are not this driver's.
+		# fail-nth fails one allocation, so the window holds one forced failure's stack.
+		# debugfs is best effort by the kernel's rule (its callers must not check it):
+		# regmap's register directory failing under the probe leaves a bound device, which
+		# must then work like any other.
 		[ $rc -eq 0 ] || bad_rc="$bad_rc $n(bound, exit $rc)"
 		case $win in *mma845x_core_probe* | *mma845x_i2c_probe*)
-			bad_rc="$bad_rc $n(bound though an allocation of the probe failed)" ;;
+			case $win in
+			*debugfs_create_*)
+				absorbed=$((absorbed + 1))
+				z=$(cat "$(iio_dev_by_name mma8451)/in_accel_z_raw" 2>/dev/null)
+				[ "$z" = 4096 ] || broken="$broken $n(z '$z')" ;;
+			*) bad_rc="$bad_rc $n(bound though an allocation of the probe failed)" ;;
+			esac ;;
 		esac
 		[ $good_in_a_row -eq 0 ] && bound=$n
 		good_in_a_row=$((good_in_a_row + 1))
@@ -83,12 +94,13 @@ for kv in $saved; do
 	echo "${kv#*=}" >"$FS/${kv%%=*}"
 done
 
-log "binds succeeded from N=$bound on ($good_in_a_row in a row by N=$((n - 1))), $in_probe failed binds with the failure inside the driver's probe"
+log "binds succeeded from N=$bound on ($good_in_a_row in a row by N=$((n - 1))), $in_probe failed binds with the failure inside the driver's probe, $absorbed bound with a debugfs failure under it"
 check_eq "$RUN_OUT good binds in a row within $MAX_N allocations" $RUN_OUT "$good_in_a_row"
 check "the last good bind stays bound" sh -c "echo $client >$D/bind"
 check_eq "every failed bind returned an error, the good one none" "" "$bad_rc"
 check_eq "no failed bind left an IIO device or trigger behind" "" "$left"
 check_eq "no warning in the log of any failed bind" "" "$warned"
+check_eq "every bind with a debugfs failure under its probe works ($absorbed)" "" "$broken"
 # The first allocations are the sysfs write's and the driver core's; the count shows
 # that the failures reached the driver, and went on through its probe.
 check_range "failures landed inside the driver's probe" 1 $MAX_N "$in_probe"
