@@ -2220,14 +2220,23 @@ static int mma845x_runtime_suspend(struct device *dev)
 		dev_dbg(dev, "standby before suspend failed: %d\n", ret);
 	regcache_cache_only(data->regmap, true);
 	data->powered = false;
+	mutex_unlock(&data->lock);
+
+	/*
+	 * Not under data->lock: regulator_unregister() flushes the regulator
+	 * device's runtime PM work under the regulator core's list lock, and
+	 * this callback runs as such work and takes data->lock, so taking the
+	 * list lock under data->lock closes a cycle (lockdep reports it).
+	 */
 	ret = regulator_bulk_disable(ARRAY_SIZE(data->supplies), data->supplies);
 	if (ret) {
+		mutex_lock(&data->lock);
 		regcache_cache_only(data->regmap, false);
 		data->powered = true;
 		data->resync_needed = true;
+		mutex_unlock(&data->lock);
 		schedule_delayed_work(&data->watch, msecs_to_jiffies(MMA845X_WATCH_MS));
 	}
-	mutex_unlock(&data->lock);
 	return ret;
 }
 
@@ -2236,11 +2245,13 @@ static int mma845x_runtime_resume(struct device *dev)
 	struct mma845x_data *data = iio_priv(dev_get_drvdata(dev));
 	int ret;
 
-	mutex_lock(&data->lock);
+	/* Outside data->lock, as in mma845x_runtime_suspend(). */
 	ret = regulator_bulk_enable(ARRAY_SIZE(data->supplies), data->supplies);
 	if (ret)
-		goto out;
+		return ret;
 	usleep_range(MMA845X_BOOT_US, 2 * MMA845X_BOOT_US);
+
+	mutex_lock(&data->lock);
 	regcache_cache_only(data->regmap, false);
 	data->powered = true;
 
@@ -2257,11 +2268,9 @@ static int mma845x_runtime_resume(struct device *dev)
 	if (!ret)
 		ret = regmap_set_bits(data->regmap, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_ACTIVE);
 	data->resync_needed = ret != 0;
-	ret = 0;
-	schedule_delayed_work(&data->watch, msecs_to_jiffies(MMA845X_WATCH_MS));
-out:
 	mutex_unlock(&data->lock);
-	return ret;
+	schedule_delayed_work(&data->watch, msecs_to_jiffies(MMA845X_WATCH_MS));
+	return 0;
 }
 
 /*

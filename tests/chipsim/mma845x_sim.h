@@ -389,6 +389,7 @@ void sim_pin_counters(struct sim_part *part, u64 *c, bool reset);
 void sim_irq_debugfs_init(struct sim_bus *bus);
 
 /* sim_debugfs.c */
+void sim_rail_lockdep_class(struct regulator_dev *rdev);
 void sim_debugfs_init(struct sim_bus *bus);
 void sim_debugfs_exit(struct sim_bus *bus);
 

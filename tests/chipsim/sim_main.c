@@ -8,6 +8,7 @@
 #include <linux/err.h>
 #include <linux/i2c.h>
 #include <linux/kernel.h>
+#include <linux/lockdep.h>
 #include <linux/module.h>
 #include <linux/moduleparam.h>
 #include <linux/of.h>
@@ -341,8 +342,28 @@ static int sim_register_supplies(struct sim_bus *bus, struct sim_part *part)
 			       part->rname[id], ret);
 			return ret;
 		}
+		sim_rail_lockdep_class(part->rdev[id]);
 	}
 	return 0;
+}
+
+/*
+ * All devices' runtime PM work shares one lockdep class, and
+ * regulator_unregister() flushes the regulator device's under
+ * regulator_list_mutex. A consumer that disables its supply in runtime
+ * suspend, which runs as that work, then closes a cycle in lockdep's eyes,
+ * though a regulator device has no runtime PM callback to take the mutex in.
+ * The model unregisters its rails at every unload, which real boards rarely
+ * do: a class of their own keeps the debug kernel's reports about the driver.
+ */
+void sim_rail_lockdep_class(struct regulator_dev *rdev)
+{
+#if defined(CONFIG_LOCKDEP) && defined(CONFIG_PM)
+	static struct lock_class_key key;
+
+	lockdep_init_map(&rdev_get_dev(rdev)->power.work.lockdep_map,
+			 "mma845x_sim rail power.work", &key, 0);
+#endif
 }
 
 static int sim_add_client(struct sim_bus *bus, struct sim_part *part)

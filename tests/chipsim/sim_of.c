@@ -302,6 +302,7 @@ static int sim_of_register_rails(struct sim_bus *bus)
 				rail->np, ret);
 			return ret;
 		}
+		sim_rail_lockdep_class(rail->rdev);
 	}
 	return 0;
 }
