@@ -46,6 +46,7 @@ const char *const sim_counter_names[SIM_CNT_NUM] = {
 	[SIM_CNT_IRQ_WHILE_MASKED] = "irq_while_masked",
 	[SIM_CNT_IRQ_LEFT_ASSERTED] = "irq_left_asserted",
 	[SIM_CNT_SAMPLES_UNREAD] = "samples_unread",
+	[SIM_CNT_SAMPLES_UNWATCHED] = "samples_unwatched",
 };
 
 static int param_parts[SIM_MAX_PARTS];

@@ -492,10 +492,13 @@ static void sim_make_sample(struct sim_part *part)
 	part->hpf_primed = true;
 
 	/*
-	 * Without the FIFO the data registers hold one sample: a reader that had
-	 * not read all three axes of the last one has lost it.
+	 * Without the FIFO the data registers hold one sample. With the
+	 * data-ready interrupt on, a host that had not read all three axes of
+	 * the last one has lost it; with it off, nobody asked for the sample.
 	 */
-	if (!sim_fifo_on(part) && (part->status & 0x07))
+	if (!sim_fifo_on(part) && !(part->regs[SIM_REG_CTRL4] & SIM_INT_DRDY))
+		part->counters[SIM_CNT_SAMPLES_UNWATCHED]++;
+	else if (!sim_fifo_on(part) && (part->status & 0x07))
 		part->counters[SIM_CNT_SAMPLES_UNREAD]++;
 	for (axis = 0; axis < SIM_AXES; axis++) {
 		s32 counts = sim_quantize(part, hpf_out ? hp[axis] : lp[axis]);

@@ -3,7 +3,7 @@
 # standard deviation at two ODR/mode settings.
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/chipsim/common.inc
-plan 38
+plan 40
 
 A=0x1c
 fcnt() { echo $(($(rd $A 0x00) & 63)); }
@@ -162,29 +162,35 @@ check_noise() { # DESC CTRL1 CTRL2 DENSITY OSR
 check_noise "normal mode at 400 Hz" 0x09 0x00 126 4
 check_noise "LNOISE, high resolution at 50 Hz" 0x25 0x02 99 32
 
-# samples_unread, the FIFO-less loss count the driver suite bounds a triggered capture
-# with: each sample that replaces one whose three OUT_x_MSB were not all read. Nobody
-# reading, that is every sample but the first; one full read between two samples spares
-# exactly one, wherever it falls, since the read comes after the first sample and the
-# run goes on until a sample after it.
+# samples_unread and samples_unwatched, which the driver suite accounts for a capture
+# with. With the data-ready interrupt on, each sample that replaces one whose three
+# OUT_x_MSB were not all read is unread: nobody reading, every sample but the first;
+# one full read between two samples spares exactly one, wherever it falls, since the
+# read comes after the first sample and the run goes on until a sample after it. With
+# the interrupt off every sample is unwatched, read or not, and none unread.
 B=0x1d
 gen_at_least() { [ "$(sim_counter 1 samples_generated)" -ge "$1" ]; }
-# unread_run READS: at 800 Hz from no unread sample, with READS (0 or 1) full reads.
+# unread_run CTRL4 READS: at 800 Hz from no unread sample, with READS (0 or 1) full reads.
 unread_run() {
-	wr $B 0x2a 0 && burst $B 0x01 6 >/dev/null && sim_set 1 reset_counters 1 || return 1
+	wr $B 0x2a 0 && wr $B 0x2d "$1" && burst $B 0x01 6 >/dev/null &&
+		sim_set 1 reset_counters 1 || return 1
 	wr $B 0x2a 0x01 && wait_for 10 gen_at_least 1 || return 1
-	if [ "$1" = 1 ]; then
+	if [ "$2" = 1 ]; then
 		burst $B 0x01 6 >/dev/null || return 1
 	fi
 	_after=$(($(sim_counter 1 samples_generated) + 1))
-	wait_for 10 gen_at_least $((_after > 20 ? _after : 20)) && wr $B 0x2a 0
+	wait_for 10 gen_at_least $((_after > 20 ? _after : 20)) && wr $B 0x2a 0 && wr $B 0x2d 0
 }
-check "8452, nobody reading: it ran" unread_run 0
-check_eq "8452, nobody reading: every sample but the first replaced one unread" \
-	$(($(sim_counter 1 samples_generated) - 1)) "$(sim_counter 1 samples_unread)"
-check "8452, one full read: it ran" unread_run 1
-check_eq "8452, one full read: one sample fewer replaced one unread" \
-	$(($(sim_counter 1 samples_generated) - 2)) "$(sim_counter 1 samples_unread)"
+unread_unwatched() { echo "$(sim_counter 1 samples_unread) $(sim_counter 1 samples_unwatched)"; }
+check "8452, data-ready on, nobody reading: it ran" unread_run 1 0
+check_eq "8452, data-ready on, nobody reading: every sample but the first unread, none unwatched" \
+	"$(($(sim_counter 1 samples_generated) - 1)) 0" "$(unread_unwatched)"
+check "8452, data-ready on, one full read: it ran" unread_run 1 1
+check_eq "8452, data-ready on, one full read: one sample fewer unread" \
+	"$(($(sim_counter 1 samples_generated) - 2)) 0" "$(unread_unwatched)"
+check "8452, data-ready off: it ran" unread_run 0 0
+check_eq "8452, data-ready off: every sample unwatched, none unread" \
+	"0 $(sim_counter 1 samples_generated)" "$(unread_unwatched)"
 sim_unload
 dmesg_clean "no kernel warnings"
 bench_end

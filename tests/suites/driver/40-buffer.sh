@@ -18,31 +18,39 @@ check_capture() {
 		return 1
 	fi
 	lost=$((CAP_GENERATED - n))
-	log "$mode: $n scans of $CAP_GENERATED generated ($lost missing, model overwrote $CAP_OVERWRITTEN), overruns reported $CAP_OVERRUNS; stats: $*"
+	log "$mode: $n scans of $CAP_GENERATED generated ($lost missing; model: $CAP_OVERWRITTEN overwritten, $CAP_UNREAD unread, $CAP_UNWATCHED unwatched), overruns reported $CAP_OVERRUNS; stats: $*"
+	# Every sample the model made is in the buffer or counted lost by the model, but for
+	# those at the ends that no counter sees: the sample in the registers when the
+	# interrupt went off and one read as the buffer stopped (2), with as many again for
+	# the start (the FIFO's remainder is drained at the stop, Documentation/driver.md).
+	# However slow the kernel is to start and stop, the samples made meanwhile count as
+	# unwatched. Seen: 0 or 1 uncounted, on a Debian and on the debug kernel.
+	slack=4
+	counted=$((CAP_OVERWRITTEN + CAP_UNREAD + CAP_UNWATCHED))
+	check_range "$mode: every sample is in the buffer or counted lost by the model ($counted, slack $slack)" \
+		$((CAP_GENERATED - counted - slack)) "$CAP_GENERATED" "$n"
 	check_rate "$mode" 800 $SECONDS_RUN
 	check_range "$mode: no more scans than samples" 1 "$CAP_GENERATED" "$n"
 	check_eq "$mode: x is 0 in every scan" "0 0" "$3 $4"
 	check_eq "$mode: y is 0 in every scan" "0 0" "$5 $6"
 	check_eq "$mode: z is 1 g in every scan" "${12} ${12}" "$7 $8"
 	# The mean spacing is the span over n - 1 gaps. The span holds 1250 us for each gap,
-	# each sample lost inside it (all lost ones, or all but the 40 of slack around the
-	# enable and disable) and each conversion the model skipped while the guest stalled;
-	# 25 us (2 %) is the timestamps' own spread, as with nothing lost.
-	inside_min=$((lost > 40 ? lost - 40 : 0))
+	# each sample lost inside it (all lost ones but the unwatched and the slack, which
+	# lie outside) and each conversion the model skipped while the guest stalled; 25 us
+	# (2 %) is the timestamps' own spread, as with nothing lost.
+	outside=$((CAP_UNWATCHED + slack))
+	inside_min=$((lost > outside ? lost - outside : 0))
 	inside_max=$((lost > 0 ? lost + CAP_SLIPPED : CAP_SLIPPED))
 	gaps=$((n > 1 ? n - 1 : 1))
 	check_range "$mode: mean spacing is 1250 us times the conversions per gap ($lost lost, $CAP_SLIPPED slipped)" \
 		$((1250 * (gaps + inside_min) / gaps - 25)) $((1250 * (gaps + inside_max) / gaps + 25)) "$9"
 	check_range "$mode: timestamps increase" 0.001 100000 "${10}"
-	# The model keeps making samples around the enable and disable: 40 of slack. Losing
-	# more, or any overwritten in the part, must have been reported; how many a loaded
-	# host loses varies, so this is one check either way (with none to report it cannot
-	# fail, and the next check still bounds the reports).
-	need=0
-	if [ "$lost" -gt 40 ] || [ "$CAP_OVERWRITTEN" -gt 0 ]; then
-		need=1
-	fi
-	check_range "$mode: the samples lost were reported ($lost lost, $CAP_OVERWRITTEN overwritten)" \
+	# A sample lost while the capture ran (overwritten in the FIFO, or unread with the
+	# interrupt on) sets the part's overflow flag, which the driver must report; how
+	# many a loaded host loses varies, so this is one check either way (with none to
+	# report it cannot fail, and the next check still bounds the reports).
+	need=$((CAP_OVERWRITTEN + CAP_UNREAD > 0 ? 1 : 0))
+	check_range "$mode: the samples lost were reported ($CAP_OVERWRITTEN overwritten, $CAP_UNREAD unread)" \
 		"$need" 1000000 "$CAP_OVERRUNS"
 	# each overrun stands for one sample lost at least
 	check_range "$mode: no more overruns reported than samples lost" 0 \
@@ -59,11 +67,6 @@ check_eq "data-ready trigger is the default" mma8451-dev0 "$(cat "$DEV/trigger/c
 sim_set 0 reset_counters 1
 check "triggered capture runs" capture $SECONDS_RUN /tmp/trig.bin
 check_capture triggered /tmp/trig.bin 2 4096
-# One interrupt per sample under TCG on a shared host misses some, each one replaced in
-# the data registers before it was read: the model counts those (samples_unread). Every
-# other sample must arrive, less the 40 of slack around the enable and disable.
-check_range "triggered: every sample is in the buffer or was replaced unread in the part ($CAP_UNREAD)" \
-	$((CAP_GENERATED - CAP_UNREAD - 40)) "$CAP_GENERATED" "$n"
 log "triggered: $(sim_counter 0 irqs_int1) interrupts, $(sim_counter 0 transfers) transfers"
 
 check "no trigger selects the FIFO" sh -c "echo > $DEV/trigger/current_trigger"
@@ -78,8 +81,6 @@ dd if="/dev/$(basename "$DEV")" of=/dev/null bs=$(($(cat "$DEV/buffer/data_avail
 sim_set 0 reset_counters 1
 check "FIFO capture runs" capture $SECONDS_RUN /tmp/fifo.bin
 check_capture fifo /tmp/fifo.bin 2 4096
-check_range "fifo: every sample is in the buffer or overwritten in the part" \
-	$((CAP_GENERATED - CAP_OVERWRITTEN - 40)) "$CAP_GENERATED" "$n"
 # One check whether or not the part overflowed (it does under load): an overflow must
 # have been reported.
 check_range "fifo: an overflow was reported ($CAP_OVERWRITTEN overwritten)" \

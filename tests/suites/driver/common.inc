@@ -74,32 +74,49 @@ counter() {
 	return 1
 }
 
+# sample_counters: the model's sample counters from one read of its counters file, so
+# that they agree with one another: _gen, _slip, _ovw, _unr, _unw (samples_generated,
+# _slipped, _overwritten, _unread, _unwatched).
+sample_counters() {
+	_gen='' _slip='' _ovw='' _unr='' _unw=''
+	while read -r _n _v; do
+		case $_n in
+		samples_generated) _gen=$_v ;;
+		samples_slipped) _slip=$_v ;;
+		samples_overwritten) _ovw=$_v ;;
+		samples_unread) _unr=$_v ;;
+		samples_unwatched) _unw=$_v ;;
+		esac
+	done <"$BENCH_SIM_DEBUGFS/0/counters"
+	[ -n "$_gen" ] && [ -n "$_slip" ] && [ -n "$_ovw" ] && [ -n "$_unr" ] && [ -n "$_unw" ]
+}
+
 # capture SECONDS FILE: runs the buffer for SECONDS, then saves every scan it holds
-# to FILE in one read (the buffer must be long enough for the whole run).
-# CAP_GENERATED: samples the model made meanwhile, CAP_OVERWRITTEN: the model's FIFO
-# losses, CAP_UNREAD: samples lost with the FIFO off (replaced before all three axes
-# were read), CAP_OVERRUNS: the losses the driver reported, CAP_SLIPPED: conversions the
-# model skipped while the guest stalled, CAP_ELAPSED: guest seconds around it all.
+# to FILE in one read (the buffer must be long enough for the whole run). What the
+# model made meanwhile: CAP_GENERATED samples, of which CAP_OVERWRITTEN lost in its
+# FIFO, CAP_UNREAD lost with the data-ready interrupt on (replaced before all three axes
+# were read) and CAP_UNWATCHED made with neither on (before the driver started the
+# capture and after it stopped it); CAP_SLIPPED conversions it skipped while the guest
+# stalled. CAP_OVERRUNS: the losses the driver reported. CAP_ELAPSED: guest seconds
+# around it all.
 capture() {
 	rm -f "$2"
 	read -r _r0 <"$DEV/buffer/overruns"
-	_o0=$(counter samples_overwritten)
-	_u0=$(counter samples_unread)
+	sample_counters || return 1
+	_g0=$_gen _s0=$_slip _o0=$_ovw _u0=$_unr _w0=$_unw
 	read -r _t0 _ </proc/uptime
-	_s0=$(counter samples_slipped)
-	_g0=$(counter samples_generated)
 	echo 1 >"$DEV/buffer/enable" || return 1
 	sleep "$1"
 	echo 0 >"$DEV/buffer/enable" || return 1
-	_g1=$(counter samples_generated)
-	_s1=$(counter samples_slipped)
+	sample_counters || return 1
 	read -r _t1 _ </proc/uptime
-	CAP_GENERATED=$((_g1 - _g0))
-	CAP_SLIPPED=$((_s1 - _s0))
+	CAP_GENERATED=$((_gen - _g0))
+	CAP_SLIPPED=$((_slip - _s0))
+	CAP_OVERWRITTEN=$((_ovw - _o0))
+	CAP_UNREAD=$((_unr - _u0))
+	CAP_UNWATCHED=$((_unw - _w0))
 	# /proc/uptime counts whole hundredths: the span may be 0.01 s longer
 	CAP_ELAPSED=$(awk -v a="$_t0" -v b="$_t1" 'BEGIN { printf "%.2f", b - a + 0.01 }')
-	CAP_OVERWRITTEN=$(($(counter samples_overwritten) - _o0))
-	CAP_UNREAD=$(($(counter samples_unread) - _u0))
 	read -r _r1 <"$DEV/buffer/overruns"
 	CAP_OVERRUNS=$((_r1 - _r0))
 	_avail=$(cat "$DEV/buffer/data_available") || return 1
