@@ -144,6 +144,8 @@ enum sim_counter_id {
 	SIM_CNT_IRQ_LINE_CONTENTION,
 	SIM_CNT_IRQ_WHILE_MASKED,
 	SIM_CNT_IRQ_LEFT_ASSERTED,
+	SIM_CNT_SAMPLES_UNREAD,
+	SIM_CNT_SAMPLES_UNWATCHED,
 	SIM_CNT_NUM
 };
 
@@ -388,6 +390,7 @@ void sim_pin_counters(struct sim_part *part, u64 *c, bool reset);
 void sim_irq_debugfs_init(struct sim_bus *bus);
 
 /* sim_debugfs.c */
+void sim_rail_lockdep_class(struct regulator_dev *rdev);
 void sim_debugfs_init(struct sim_bus *bus);
 void sim_debugfs_exit(struct sim_bus *bus);
 
