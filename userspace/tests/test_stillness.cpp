@@ -206,3 +206,21 @@ TEST_CASE("the face tolerance leaves no reading on two faces", "[face]") {
     CHECK(std::sin(tilt) + config.offset_reach_g < std::cos(tilt) - config.offset_reach_g);
     CHECK(config.offset_reach_g == Catch::Approx(0.25));
 }
+
+TEST_CASE("a still board is almost never refused as moving", "[stillness]") {
+    // 40 000 windows of white noise, about the windows of 2500 faces: with each judged
+    // against up to three kept ones on three axes, some 360 000 tests, with a count so
+    // fine it adds no margin of its own. At 4 standard errors 43 are refused here; at the
+    // default 5, 1.
+    std::mt19937 rng(14);
+    StillnessJudge judge(config_for(1e-7));
+    int refused = 0;
+    for (int k = 0; k < 40000; ++k) {
+        const StillnessVerdict verdict =
+            judge.add_window(window(rng, {0.0, 0.0, 1.0}, 0.002, 64, 1e-7));
+        if (verdict.reason.starts_with("moving")) {
+            ++refused;
+        }
+    }
+    CHECK(refused <= 2);
+}

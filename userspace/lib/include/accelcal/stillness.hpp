@@ -15,8 +15,14 @@ namespace accelcal {
 struct StillnessConfig {
     // One output count in g: a still board's window means may differ by a count of flicker.
     double quantum_g = 1.0 / 1024.0;
-    // Window means must agree within this many standard errors.
-    double agreement_sigmas = 4.0;
+    // Window means must agree within this many standard errors. Each window is judged
+    // against up to three kept ones on three axes, about 130 tests for a face, and the
+    // standard errors are estimated from 64 samples, which fattens the tail: 4 refused
+    // one still board as moving in the bench's full run (1.6 mg against 1.6 mg allowed),
+    // and 43 of 40 000 windows of white noise with no count of margin (test_stillness),
+    // where 5 refuses 1. A turn or a push moves the mean far more than the 2 mg that 5
+    // allows a window of the 14-bit part.
+    double agreement_sigmas = 5.0;
     // Consecutive agreeing windows needed.
     std::size_t windows = 3;
     // A window noisier than this many times the quietest window seen is motion, not noise.
