@@ -7,6 +7,11 @@ plan 76
 
 for P in 8451 8452 8453; do
 	drv_up mma$P parts=$P || exit 1
+	# The checks read the part's registers from the model after the driver wrote them: a
+	# runtime suspend in between (2 s after the last access, which a starved guest can
+	# reach) cuts the model's power and its registers. Runtime PM stays off here.
+	echo on >"/sys/bus/i2c/devices/$(sim_info 0 client)/power/control" ||
+		{ not_ok "$P: runtime suspend held off" "power/control refused on"; exit 1; }
 	sim_set 0 noise_ug_rthz 0 0
 	put in_accel_sampling_frequency 400
 	i=0
