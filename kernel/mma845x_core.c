@@ -2223,10 +2223,10 @@ static int mma845x_runtime_suspend(struct device *dev)
 	mutex_unlock(&data->lock);
 
 	/*
-	 * Not under data->lock: regulator_unregister() flushes the regulator
-	 * device's runtime PM work under the regulator core's list lock, and
-	 * this callback runs as such work and takes data->lock, so taking the
-	 * list lock under data->lock closes a cycle (lockdep reports it).
+	 * Not under data->lock: the regulator core's list lock, which
+	 * regulator_unregister() holds while it flushes runtime PM work, then
+	 * never orders against ours. The state above already says unpowered,
+	 * so nothing done meanwhile under data->lock touches the part.
 	 */
 	ret = regulator_bulk_disable(ARRAY_SIZE(data->supplies), data->supplies);
 	if (ret) {

@@ -20,11 +20,11 @@ check_capture() {
 	lost=$((CAP_GENERATED - n))
 	log "$mode: $n scans of $CAP_GENERATED generated ($lost missing; model: $CAP_OVERWRITTEN overwritten, $CAP_UNREAD unread, $CAP_UNWATCHED unwatched), overruns reported $CAP_OVERRUNS; stats: $*"
 	# Every sample the model made is in the buffer or counted lost by the model, but for
-	# those at the ends that no counter sees: the sample in the registers when the
-	# interrupt went off and one read as the buffer stopped (2), with as many again for
-	# the start (the FIFO's remainder is drained at the stop, Documentation/driver.md).
-	# However slow the kernel is to start and stop, the samples made meanwhile count as
-	# unwatched. Seen: 0 or 1 uncounted, on a Debian and on the debug kernel.
+	# those at the stop that no counter sees: the sample in the registers when the
+	# interrupt went off and one read as the buffer stopped (2), with 2 of margin (the
+	# FIFO's remainder is drained at the stop, Documentation/driver.md). However slow
+	# the kernel is to start, the samples made before count as unwatched. Seen: 0 or 1
+	# uncounted, on a Debian and on the debug kernel.
 	slack=4
 	counted=$((CAP_OVERWRITTEN + CAP_UNREAD + CAP_UNWATCHED))
 	check_range "$mode: every sample is in the buffer or counted lost by the model ($counted, slack $slack)" \

@@ -17,7 +17,8 @@ struct StillnessConfig {
     double quantum_g = 1.0 / 1024.0;
     // Window means must agree within this many standard errors. Each window is judged
     // against up to three kept ones on three axes, about 130 tests for a face, and the
-    // standard errors are estimated from 64 samples, which fattens the tail: 4 refused
+    // standard errors are estimated from a window's samples (64 at the 800 Hz the helper
+    // picks, as few as 8 at a low --odr), which fattens the tail: 4 refused
     // one still board as moving in the bench's full run (1.6 mg against 1.6 mg allowed),
     // and 43 of 40 000 windows of white noise with no count of margin (test_stillness),
     // where 5 refuses 1. A turn or a push moves the mean far more than the 2 mg that 5
