@@ -102,9 +102,11 @@ sample_counters() {
 capture() {
 	rm -f "$2"
 	read -r _r0 <"$DEV/buffer/overruns"
+	# The guest's clock is read before the counters here and after them at the end, so
+	# that CAP_ELAPSED spans every sample counted (check_rate).
+	read -r _t0 _ </proc/uptime
 	sample_counters || return 1
 	_g0=$_gen _s0=$_slip _o0=$_ovw _u0=$_unr _w0=$_unw
-	read -r _t0 _ </proc/uptime
 	echo 1 >"$DEV/buffer/enable" || return 1
 	sleep "$1"
 	echo 0 >"$DEV/buffer/enable" || return 1
