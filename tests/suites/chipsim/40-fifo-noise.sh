@@ -69,11 +69,19 @@ check_eq "the 8452 STATUS stays the data status" 0 "$(rd 0x1d 0x00)"
 
 # the FIFO interrupt also ends when the FIFO drains below the watermark
 src_fifo() { [ $(($(rd $A 0x0c) & 0x40)) -ne 0 ]; }
-wr $A 0x2a 0 && wr $A 0x09 0 && wr $A 0x09 0x94
-wr $A 0x2a 0x29
-check "at 12.5 Hz the watermark (20) raises SRC_FIFO" wait_for 4 src_fifo
-wr $A 0x2a 0
-n=$(($(sim_reg 0 0x00) & 63))
+# The stop must come within the 12 conversions (0.96 s) between the watermark and
+# full; a starved guest can miss that, and tries again.
+watermark_then_stop() {
+	for _try in 1 2 3; do
+		wr $A 0x2a 0 && wr $A 0x09 0 && wr $A 0x09 0x94 || return 1
+		wr $A 0x2a 0x29 || return 1
+		wait_for 4 src_fifo || return 1
+		wr $A 0x2a 0 || return 1
+		n=$(($(sim_reg 0 0x00) & 63))
+		[ "$n" -ge 32 ] || return 0
+	done
+}
+check "at 12.5 Hz the watermark (20) raises SRC_FIFO" watermark_then_stop
 check_range "stopped between the watermark and full" 20 31 "$n"
 drain $((n - 19)) >/dev/null
 check_eq "drained to 19, F_STATUS unread: SRC_FIFO is gone" 0 "$(rd $A 0x0c)"
@@ -81,16 +89,31 @@ check_eq "drained to 19, F_STATUS unread: SRC_FIFO is gone" 0 "$(rd $A 0x0c)"
 # high-pass cutoff: after a step each HPF_OUT sample is alpha = ODR / (ODR +
 # 2 pi fc) times the one before, fc from the table for MODS, ODR and SEL
 hpf_ratio() { # CTRL1 CTRL2 SEL
-	wr $A 0x2a 0 && sim_set 0 orientation +Z || return 1
-	wr $A 0x2b "$2" && wr $A 0x0e 0x10 && wr $A 0x0f "$3" || return 1
-	wr $A 0x09 0 && wr $A 0x09 0x80 && wr $A 0x2a "$1" || return 1
-	# a few conversions at rest first, so the FIFO holds the step's start
-	wait_samples 0 3 || return 1
-	sim_set 0 orientation 0 0 2000000
-	wait_for 5 fifo_full || return 1
+	for _try in 1 2 3; do
+		wr $A 0x2a 0 && sim_set 0 orientation +Z || return 1
+		wr $A 0x2b "$2" && wr $A 0x0e 0x10 && wr $A 0x0f "$3" || return 1
+		wr $A 0x09 0 && wr $A 0x09 0x80 && wr $A 0x2a "$1" || return 1
+		# Two conversions at rest first, so the FIFO holds the step's start. Polled
+		# without sleeping (sim_reg is builtins only): at 100 Hz one 0.1 s sleep of
+		# wait_for is 10 conversions, and a slow guest's poll is longer.
+		_polls=0
+		while [ $(($(sim_reg 0 0x00) & 63)) -lt 2 ]; do
+			_polls=$((_polls + 1))
+			[ "$_polls" -lt 20000 ] || { echo "# hpf: no conversion" >&2; return 1; }
+		done
+		sim_set 0 orientation 0 0 2000000
+		# Fill mode keeps the first 32: the ratio needs 3 of them after the step. A
+		# starved guest can let the FIFO fill before the step; then it tries again.
+		_held=$(($(sim_reg 0 0x00) & 63))
+		[ "$_held" -gt 29 ] || break
+		echo "# hpf: try $_try: the FIFO held $_held samples at the step" >&2
+	done
+	wait_for 5 fifo_full || { echo "# hpf: the FIFO holds $(fcnt) after 5 s" >&2; return 1; }
 	wr $A 0x2a 0
-	drain 32 | awk '{ for (i = 3; i <= NF; i += 3) if ($i > 0) z[++n] = $i }
-		END { if (n < 3) exit 1; printf "%.4f\n", z[2] / z[1] }'
+	_z=$(drain 32)
+	echo "$_z" | awk '{ for (i = 3; i <= NF; i += 3) if ($i > 0) z[++n] = $i }
+		END { if (n < 3) exit 1; printf "%.4f\n", z[2] / z[1] }' ||
+		echo "# hpf: fewer than 3 samples after the step: $_z" >&2
 }
 alpha() { # ODR FC
 	awk -v o="$1" -v f="$2" 'BEGIN { printf "%.4f\n", o / (o + 6.2831853 * f) }'

@@ -4,7 +4,7 @@
 # irq_test stands in for a driver: a oneshot threaded handler that only counts.
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/chipsim/common.inc
-plan 49
+plan 50
 
 A=0x1c
 c() { sim_counter 0 "$1"; }
@@ -20,6 +20,10 @@ check "both pins have an irq" test "$(sim_info 0 int1_irq)" -gt 0 -a "$(sim_info
 # DRDY: latched until the data is read
 standby_write $A 0x39 0x2d 0x01 0x2e 0x01
 check "DRDY appears in INT_SOURCE" wait_for 3 src_has 1
+# In standby no conversion can set SRC_DRDY again between the read and the check (at
+# 1.56 Hz a starved guest took over 640 ms for that pair).
+wr $A 0x2a 0x38
+check_eq "standby keeps SRC_DRDY" 1 "$(int_src)"
 burst $A 0x01 6 >/dev/null
 check_eq "reading X/Y/Z cleared SRC_DRDY" 0 "$(int_src)"
 standby_write $A 0x39 0x2d 0x00
@@ -99,16 +103,24 @@ sim_set 0 orientation 0 0 -1500000
 check "-1.5 g on Z raises FF_MT" wait_for 3 src_has 4
 check_eq "ZHP marks the negative direction" $((0xb0)) "$(rd $A 0x16)"
 sim_set 0 orientation 0 0 0
-standby_write $A 0x00 0x15 0xb8 0x17 0x03 0x18 100
-rd $A 0x16 >/dev/null
-ff0=$(c samples_generated)
-wr $A 0x2a 0x19
-check "30 samples into the debounce" wait_samples 0 30
-ff_src=$(rd $A 0x16)
-ff_seen=$(($(c samples_generated) - ff0))
-# at 100 Hz in normal mode the debounce counts one step per sample
-check "freefall needs 100 samples of debounce: nothing after $ff_seen" \
-	test "$ff_src" -eq 0 -a "$ff_seen" -lt 100
+standby_write $A 0x00 0x15 0xb8 0x17 0x03 0x18 250
+# at 100 Hz in normal mode the debounce counts one step per sample: 250 of them are
+# 2.5 s, where a starved debug guest took 1.2 s from activation to its read.
+# Activation restarts the count, so a try whose read came too late is run again.
+freefall_early() {
+	for _try in 1 2 3; do
+		wr $A 0x2a 0 && rd $A 0x16 >/dev/null || return 1
+		_ff0=$(c samples_generated)
+		wr $A 0x2a 0x19 || return 1
+		wait_samples 0 30 || return 1
+		ff_src=$(rd $A 0x16) || return 1
+		ff_seen=$(($(c samples_generated) - _ff0))
+		[ "$ff_seen" -ge 250 ] || return 0
+	done
+}
+check "30 samples into the debounce" freefall_early
+check "freefall needs 250 samples of debounce: nothing after $ff_seen" \
+	test "$ff_src" -eq 0 -a "$ff_seen" -lt 250
 check "freefall (all axes below 0.189 g) after the debounce" wait_for 5 src_has 4
 check_eq "freefall sets EA" $((0x80)) "$(rd $A 0x16)"
 standby_write $A 0x00 0x18 40
