@@ -12,6 +12,7 @@ cache=${MMA845X_CACHE:-$top/.cache}
 stamp=$cache/deps.stamp
 . "$top/scripts/kernels.sh"
 . "$top/scripts/buildroot.sh"
+. "$top/scripts/deb-guest.sh"
 
 if [ "$(id -u)" -ne 0 ]; then
 	echo "make deps: needs root (apt-get install)" >&2
@@ -128,6 +129,9 @@ if [ ! -x "$sparse_new/root/usr/bin/sparse" ]; then
 	dpkg -x "$sparse_new"/debs/sparse_*.deb "$sparse_new/root"
 	rm -rf "$sparse_new/debs"
 fi
+
+# The full-system guests' kernel packages (scripts/deb-guest.sh).
+guest_fetch "$cache"
 
 # A root per other release: for that release's kernels, and Debian 13's for the
 # helper's build and unit tests with Debian 13's toolchain.
