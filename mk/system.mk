@@ -1,8 +1,10 @@
-# The full-system bench (tests/system/): a Debian bookworm system under systemd, udev
-# and iiod, booted several times from one disk image. Slower than `make check`, so apart.
+# The full-system bench (tests/system/): Debian 12 and 13 systems under systemd, udev
+# and iiod, each booted several times from one disk image, the project installed from
+# its packages (built here when they are older than their sources). Slower than
+# `make check`, so apart.
 .PHONY: check-system system-figures
 
-check-system: need-deps userspace
+check-system: need-deps userspace $(call deb_stamp,bookworm) $(call deb_stamp,trixie)
 	tests/system/run
 
 # Copies the figures of the last check-system run into Documentation/production-line.md.

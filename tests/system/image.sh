@@ -1,31 +1,43 @@
 #!/usr/bin/env bash
-# Assembles the full-system bench's boot files in OUT_DIR:
+# Assembles the full-system bench's boot files in OUT_DIR for a Debian DIST guest
+# (bookworm, trixie):
 #   disk.img   ext4 root filesystem (raw, persistent across the boots of one run)
 #   initrd.gz  busybox early userspace that loads the disk and ext4 modules, then
 #              hands over to systemd on the disk
-#   vmlinuz    the cached Debian amd64 6.1 kernel
-# The root filesystem is the cached debootstrap tarball (rootfs.sh) plus the kernel's
-# modules, this project's driver and chip model, `make install` of the helper, udev rule
-# and units, and the bench's own guest files (guest/) and scenarios.
-# Usage: tests/system/image.sh OUT_DIR
+#   vmlinuz    the guest's kernel (scripts/deb-guest.sh), from its image package
+# The root filesystem is the cached tarball (rootfs.sh: debootstrap, the toolchain and
+# the kernel's image and headers packages), the chip model (the simulated board, not
+# part of an install), the bench's guest files (guest/) and scenarios, and the .deb
+# files the stages install under /bench/debs: new/ (DEB_DIR, what make deb built),
+# previous/ (PREV_DIR, the previous version's, optional) and kernel/ (the upgrade kernel
+# of deb-guest.sh, when DIST has one). Nothing of the project is installed here: the
+# guest installs the packages itself, and DKMS builds the driver there.
+# Usage: tests/system/image.sh OUT_DIR DIST DEB_DIR [PREV_DIR]
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 cache=${MMA845X_CACHE:-$top/.cache}
-out=$(realpath -m "${1:?usage: image.sh OUT_DIR}")
+usage="usage: image.sh OUT_DIR DIST DEB_DIR [PREV_DIR]"
+out=$(realpath -m "${1:?$usage}")
+dist=${2:?$usage}
+deb_dir=${3:?$usage}
+prev_dir=${4:-}
 . "$top/scripts/kernels.sh"
-kernel=amd64-6.1
+. "$top/scripts/deb-guest.sh"
+kernel=$(guest_kernel "$dist")
 release=$(kernel_release "$kernel")
-kroot=$(kernel_root "$kernel" "$cache/kernels")
-disk_size=${SYSTEM_DISK_SIZE:-2G}
+disk_size=${SYSTEM_DISK_SIZE:-4G}
+version=$(cat "$top/VERSION")
 
 say() { echo "image.sh: $*" >&2; }
 
 [ "$(id -u)" -eq 0 ] || { say "needs root (file ownership in the image, debootstrap)"; exit 1; }
-[ -d "$kroot/lib/modules/$release" ] || { say "no $kernel in $kroot: run 'make deps'"; exit 1; }
+for f in "$deb_dir/mma845x-dkms_${version}_all.deb" "$deb_dir/iio-accel-cal_${version}_amd64.deb"; do
+	[ -s "$f" ] || { say "no $f: run 'make deb'"; exit 1; }
+done
 
-tarball=$("$here/rootfs.sh" "$cache/system")
+tarball=$("$here/rootfs.sh" "$cache" "$dist")
 "$top/scripts/build-modules.sh" "$kernel"
 
 mkdir -p "$out"
@@ -33,18 +45,29 @@ staging=$out/staging
 rm -rf "$staging"
 mkdir -p "$staging"
 tar --numeric-owner --xattrs -C "$staging" -xf "$tarball"
+modules=$staging/usr/lib/modules/$release
+[ -d "$modules" ] || { say "the rootfs has no $modules: its kernel package is missing"; exit 1; }
 
-# The kernel's own modules, and the chip model (the board, not part of an install).
-mkdir -p "$staging/usr/lib/modules"
-cp -a "$kroot/lib/modules/$release" "$staging/usr/lib/modules/"
-install -D -m 0644 "$top/build/$kernel/tests/chipsim/mma845x_sim.ko" \
-	"$staging/usr/lib/modules/$release/updates/mma845x_sim.ko"
+# The chip model: the board, not part of an install.
+install -D -m 0644 "$top/build/$kernel/tests/chipsim/mma845x_sim.ko" "$modules/updates/mma845x_sim.ko"
+depmod -b "$staging" "$release"
 
-# The driver, helper, udev rule, restore unit and modprobe.d file as a user installs
-# them (its depmod sees the chip model too).
-say "make install DESTDIR=$staging PREFIX=/usr KDIR=<$kernel headers>"
-make -C "$top" -s install DESTDIR="$staging" PREFIX=/usr \
-	KDIR="$(kernel_kdir "$kernel" "$cache/kernels")" >&2
+# What the stages install with apt, as a fleet gets it.
+mkdir -p "$staging/bench/debs/new"
+cp "$deb_dir/mma845x-dkms_${version}_all.deb" "$deb_dir/iio-accel-cal_${version}_amd64.deb" \
+	"$staging/bench/debs/new/"
+if [ -n "$prev_dir" ]; then
+	mkdir -p "$staging/bench/debs/previous"
+	cp "$prev_dir"/mma845x-dkms_*_all.deb "$prev_dir"/iio-accel-cal_*_amd64.deb "$staging/bench/debs/previous/"
+fi
+if [ -n "${GUEST_UPGRADE_KERNEL[$dist]:-}" ]; then
+	upgrade=$(guest_debs_dir "$cache" "upgrade-$dist")
+	[ -e "$upgrade/.complete" ] || { say "no upgrade kernel packages in $upgrade: run 'make deps'"; exit 1; }
+	mkdir -p "$staging/bench/debs/kernel"
+	cp "$upgrade"/*.deb "$staging/bench/debs/kernel/"
+	read -r -a spec <<<"${GUEST_UPGRADE_KERNEL[$dist]}"
+	echo "${spec[1]}" >"$staging/bench/debs/kernel/release"
+fi
 
 cp -a "$here/guest/." "$staging/"
 # Root logs in on the console without a password: the guest is a throwaway test board.
@@ -66,7 +89,7 @@ cp -a "$top/tests" "$staging/bench/"
 
 rm -f "$out/disk.img"
 mkfs.ext4 -q -F -L mma845x-root -d "$staging" "$out/disk.img" "$disk_size"
-cp "$kroot/boot/vmlinuz-$release" "$out/vmlinuz"
+cp "$staging/boot/vmlinuz-$release" "$out/vmlinuz"
 
 # Early userspace: just enough to mount the disk.
 initrd=$out/initrd
@@ -84,7 +107,11 @@ while read -r verb path _; do
 	name=$(basename "$path")
 	[ -z "${seen[$name]:-}" ] || continue
 	seen[$name]=1
-	cp "$path" "$initrd/modules/$name"
+	# busybox insmod wants them plain; Debian 13's kernel ships them xz-compressed.
+	case $name in
+	*.xz) name=${name%.xz}; xz -dc "$path" >"$initrd/modules/$name" ;;
+	*) cp "$path" "$initrd/modules/$name" ;;
+	esac
 	order+=("$name")
 done < <(modprobe -a -d "$staging" -S "$release" --show-depends virtio_pci virtio_blk ext4)
 {
