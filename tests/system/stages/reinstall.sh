@@ -13,10 +13,10 @@ check_eq "the saved calibration is kept through the remove" "$sha" "$(store_sha)
 apt_local "apt install ./iio-accel-cal_*.deb again" install "$DEBS"/new/iio-accel-cal_*.deb || exit 1
 check_eq "the saved calibration is the same after the reinstall" "$sha" "$(store_sha)"
 
-# Registers to 0 by hand, then the reinstalled unit brings the calibration back.
-for axis in x y z; do
-	echo 0 >"/sys/bus/iio/devices/$DEV/in_accel_${axis}_calibbias"
-done
+# Registers to 0 (the helper's reset, with a scratch store so the saved file is not
+# touched; writing 0 to in_accel_*_calibbias by hand left them as they were on
+# 2026-12-17), then the reinstalled unit brings the calibration back.
+"$CAL" -d "$DEV_NAME" --store "$BENCH_STATE/scratch-store" reset >/dev/null 2>&1
 check_eq "the offset registers are 0 before the restore" "0 0 0 " "$(off_regs 0)"
 systemctl restart "$(restore_unit)"
 check_eq "the reinstalled restore unit succeeds" "success 0" \
