@@ -20,5 +20,6 @@ check_fail "systemd knows no iio-accel-cal-restore@.service" \
 check_fail "the modprobe.d blacklist is gone" test -e /etc/modprobe.d/mma845x.conf
 left=$(find /lib/modules/ -name 'mma845x_core.ko*' -o -name 'mma845x_i2c.ko*' 2>/dev/null)
 check_eq "no mma845x module is left under /lib/modules" "" "$left"
-check_eq "DKMS has no mma845x" "" "$(dkms status -m mma845x 2>&1)"
+# stdout only: bookworm's dkms 3.0.10 printed "echo: write error: Broken pipe" on stderr here.
+check_eq "DKMS has no mma845x" "" "$(dkms status -m mma845x 2>/dev/null)"
 check_fail "the driver's source is gone from /usr/src" sh -c "ls -d /usr/src/mma845x-* 2>/dev/null | grep -q ."
