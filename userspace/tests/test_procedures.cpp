@@ -3,12 +3,14 @@
 #include <map>
 #include <random>
 
+#include <fmt/format.h>
 #include <catch2/catch_approx.hpp>
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/generators/catch_generators.hpp>
 
 #include "accelcal/conversions.hpp"
 #include "app/procedures.hpp"
+#include "app/sampling.hpp"
 #include "device/fake_device.hpp"
 
 using namespace accelcal;
@@ -497,9 +499,11 @@ TEST_CASE("operator mode counts the wait for each turn apart from the measuring"
 
 TEST_CASE("six sizes the faces after the first from the noise measured on the faces before",
           "[procedures][six]") {
-    // A few windows' noise floor wanders by a tenth, and the sample count with its square;
-    // faces sized from everything measured so far agree to a few percent (this board: 917 to
-    // 960 samples, against 716 to 831 sized from each face's windows).
+    // A few windows' noise floor wanders by a tenth, and the sample count with its square.
+    // Every face after the first must get the count its measured noise asks for:
+    // (3 sigma / 0.2 mg)^2, sigma the per-sample noise of all the faces, pooled. The second
+    // face knows only the first face's noise: 960 samples on this board against 906 from
+    // all six. Sized as before, from the first face's windows alone, every face took 1090.
     Bench bench(12, 27);
     bench.device.physics.noise_g = 0.00198 * 126.0 / 99.0;
     bench.device.physics.bias_g = {0.012, -0.02, 0.015};
@@ -508,14 +512,24 @@ TEST_CASE("six sizes the faces after the first from the noise measured on the fa
     REQUIRE(record.ok());
     CHECK(record->pass);
     REQUIRE(record->faces.size() == 7);
-    std::size_t fewest = record->faces[1].samples;
-    std::size_t most = fewest;
-    for (std::size_t i = 2; i < 6; ++i) {
-        fewest = std::min(fewest, record->faces[i].samples);
-        most = std::max(most, record->faces[i].samples);
+    Vec3 weighted{};
+    double dof = 0.0;
+    for (std::size_t i = 0; i < 6; ++i) {
+        const FaceAverage& f = record->faces[i];
+        for (std::size_t axis = 0; axis < 3; ++axis) {
+            weighted[axis] +=
+                static_cast<double>(f.samples - 1) * f.noise_g[axis] * f.noise_g[axis];
+        }
+        dof += static_cast<double>(f.samples - 1);
     }
-    INFO("faces 2 to 6: " << fewest << " to " << most << " samples");
-    CHECK(static_cast<double>(most) <= 1.08 * static_cast<double>(fewest));
+    const double sigma = std::sqrt(std::max({weighted[0], weighted[1], weighted[2]}) / dof);
+    const double wanted =
+        std::pow(bench.options.noise_sigmas * sigma / bench.options.noise_target_g, 2.0);
+    for (std::size_t i = 1; i < 6; ++i) {
+        INFO("face " << record->faces[i].face << ": " << record->faces[i].samples
+                     << " samples, the noise asks for " << wanted);
+        CHECK(std::fabs(static_cast<double>(record->faces[i].samples) - wanted) <= 0.08 * wanted);
+    }
 }
 
 TEST_CASE("six-position fixture mode keeps faces between calls", "[procedures][six]") {
@@ -811,4 +825,48 @@ TEST_CASE("flat --flip refuses a pose 2 without pose 1, a turned face and a lean
     CHECK(leaning->record.failure.find("leans") != std::string::npos);
     CHECK(bench.device.calibbias_history.empty());
     CHECK(bench.persisted == 0);
+}
+
+namespace {
+
+// Keeps every progress report: what, done and total.
+class ProgressRecorder : public Feedback {
+  public:
+    std::vector<std::string> reports;
+    void prompt(std::string_view) override {}
+    void status(std::string_view) override {}
+    void progress(std::string_view what, std::size_t done, std::size_t total) override {
+        reports.push_back(fmt::format("{} {}/{}", what, done, total));
+    }
+};
+
+}  // namespace
+
+TEST_CASE("every measurement reports its end, even one its still windows already complete",
+          "[procedures][feedback]") {
+    using namespace std::chrono_literals;
+    FakeDevice device(14, 5);
+    ProgressRecorder feedback;
+    CancelToken cancel;
+    const SamplingContext ctx{device, feedback, cancel, 4096, 0.01, 1000ms, 16};
+    SampleStats settled;
+    for (int i = 0; i < 40; ++i) {
+        settled.add(Vec3{0.0, 0.0, 1.0});
+    }
+
+    // A station waits for "averaging face +Z: N samples" to know the face is done.
+    auto complete = measure(ctx, 32, "averaging face +Z", settled);
+    REQUIRE(complete.ok());
+    CHECK(complete->count() == 40);
+    CHECK(device.samples_taken() == 0);
+    REQUIRE(feedback.reports.size() == 1);
+    CHECK(feedback.reports[0] == "averaging face +Z 40/40");
+
+    feedback.reports.clear();
+    auto topped_up = measure(ctx, 100, "averaging face -Z", settled);
+    REQUIRE(topped_up.ok());
+    CHECK(topped_up->count() == 100);
+    CHECK(device.samples_taken() >= 60);
+    REQUIRE_FALSE(feedback.reports.empty());
+    CHECK(feedback.reports.back() == "averaging face -Z 100/100");
 }
