@@ -13,12 +13,14 @@ at_defaults() { # what setup_regs changed is back at its default
 	[ "$(sim_reg 0 0x2a) $(sim_reg 0 0x0e) $(sim_reg 0 0x2f) $(sim_reg 0 0x2d) $(sim_reg 0 0x2b)" = "0 0 0 0 0" ]
 }
 
-chip_load parts=8451 reset_busy_us=400000 || exit 1
+# 3 s deaf: the read after the RST write must land inside it, and on the debug kernel
+# beside other guests one came more than 400 ms after the write.
+chip_load parts=8451 reset_busy_us=3000000 || exit 1
 setup_regs
 check_fail "the RST write is not acknowledged" wr $A 0x2b 0x40
 check_fail "the part NAKs during reset_busy_us" rd $A 0x0d
 check_eq "resets counts it" 1 "$(sim_counter 0 resets)"
-check "the part answers again afterwards" wait_for 2 rd $A 0x0d
+check "the part answers again afterwards" wait_for 6 rd $A 0x0d
 check "every changed register is back at its default" at_defaults
 check_eq "RST cleared itself" 0 "$(rd $A 0x2b)"
 check_eq "no data after reset: standby" 0 "$(rd $A 0x0b)"
