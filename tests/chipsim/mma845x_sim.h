@@ -270,6 +270,7 @@ struct sim_part {
 
 	/* power and bus faults */
 	bool supply_on[2];		/* vdd, vddio */
+	bool supply_fail_disable;	/* a disable of either fails with -EIO */
 	ktime_t deaf_until;
 	ktime_t stuck_until;
 	u32 fail_nth, fail_rate_ppm, fail_errno;

@@ -9,6 +9,7 @@
 #include <linux/kernel.h>
 #include <linux/mutex.h>
 #include <linux/regulator/consumer.h>
+#include <linux/regulator/driver.h>
 #include <linux/seq_file.h>
 #include <linux/string.h>
 #include <linux/uaccess.h>
@@ -237,17 +238,44 @@ static int sim_parse_one(const char *buf)
 	return strcmp(buf, "1") ? -EINVAL : 0;
 }
 
+/*
+ * 1: a loss nothing reports; 2: the vdd regulator reports an under-voltage
+ * to its consumers once the part has reset, as a supervised rail would.
+ */
 static int sim_store_power_loss(struct sim_part *part, char *buf)
 {
+	struct regulator_dev *rdev = part->rail[0] ? part->rail[0]->rdev : part->rdev[0];
 	unsigned long flags;
+	bool reported;
 
-	if (sim_parse_one(buf))
+	if (!strcmp(buf, "1"))
+		reported = false;
+	else if (!strcmp(buf, "2"))
+		reported = true;
+	else
 		return -EINVAL;
+	if (reported && !rdev)
+		return -ENODEV;
 	raw_spin_lock_irqsave(&part->lock, flags);
 	sim_power_on_reset(part);
 	part->counters[SIM_CNT_POWER_CYCLES]++;
 	sim_update_lines(part);
 	raw_spin_unlock_irqrestore(&part->lock, flags);
+	if (reported)
+		regulator_notifier_call_chain(rdev, REGULATOR_EVENT_UNDER_VOLTAGE, NULL);
+	return 0;
+}
+
+static void sim_show_supply_fail_disable(struct sim_part *part, struct seq_file *s)
+{
+	seq_printf(s, "%d\n", READ_ONCE(part->supply_fail_disable));
+}
+
+static int sim_store_supply_fail_disable(struct sim_part *part, char *buf)
+{
+	if (strcmp(buf, "0") && strcmp(buf, "1"))
+		return -EINVAL;
+	WRITE_ONCE(part->supply_fail_disable, buf[0] == '1');
 	return 0;
 }
 
@@ -566,6 +594,8 @@ static const struct sim_dbg_attr sim_dbg_attrs[] = {
 	{ "irq_test_hold_ms", 0644, sim_show_irq_test_hold,
 	  sim_store_irq_test_hold },
 	{ "supply_test", 0644, sim_show_supply_test, sim_store_supply_test },
+	{ "supply_fail_disable", 0644, sim_show_supply_fail_disable,
+	  sim_store_supply_fail_disable },
 };
 
 static_assert(ARRAY_SIZE(sim_dbg_attrs) <= SIM_DBG_FILES);

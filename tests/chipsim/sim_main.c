@@ -277,6 +277,8 @@ static int sim_supply_disable(struct regulator_dev *rdev)
 	 */
 	if (!rdev->use_count)
 		return 0;
+	if (READ_ONCE(part->supply_fail_disable))
+		return -EIO;
 	raw_spin_lock_irqsave(&part->lock, flags);
 	was = sim_powered(part);
 	part->supply_on[rdev_get_id(rdev)] = false;
