@@ -51,6 +51,8 @@
 #define MMA845X_F_SETUP_WMRK		GENMASK(5, 0)
 #define MMA845X_TRIG_CFG		0x0a
 #define MMA845X_SYSMOD			0x0b
+#define MMA845X_SYSMOD_MODE		GENMASK(1, 0)
+#define MMA845X_SYSMOD_STANDBY		0
 #define MMA845X_INT_SOURCE		0x0c
 #define MMA845X_WHO_AM_I		0x0d
 #define MMA845X_XYZ_DATA_CFG		0x0e
@@ -114,7 +116,15 @@
 #define MMA845X_AUTOSUSPEND_MS		2000
 #define MMA845X_RESET_POLLS		20
 #define MMA845X_BOOT_US			1000
-#define MMA845X_WATCH_MS		500
+/*
+ * A running capture whose interrupts stay away for this many of their
+ * intervals (plus the slack, for a busy host) gets its part checked.
+ */
+#define MMA845X_STALL_INTERVALS		4
+#define MMA845X_STALL_SLACK_MS		250
+/* After a supply fault, how often and how long to try to reach the part. */
+#define MMA845X_SUPPLY_RETRY_MS		100
+#define MMA845X_SUPPLY_RETRIES		20
 /* Rounds of an edge interrupt's handler before it leaves a source to the next edge. */
 #define MMA845X_EDGE_ROUNDS		8
 
@@ -252,8 +262,20 @@ struct mma845x_data {
 	bool powered;
 	bool drdy_on;
 	bool fifo_on;
-	/* Looks for a lost configuration while nothing but interrupts reads the part. */
-	struct delayed_work watch;
+	/*
+	 * A part that lost power raises no interrupt and keeps no setting. A
+	 * running capture notices the silence: stall_check runs once its
+	 * interrupts have stayed away for stall_timeout. A supply that reports
+	 * a fault queues supply_check. Nothing polls otherwise.
+	 */
+	struct delayed_work stall_check;
+	unsigned long stall_timeout;
+	struct delayed_work supply_check;
+	unsigned int supply_tries;
+	struct mma845x_supply_nb {
+		struct notifier_block nb;
+		struct mma845x_data *data;
+	} supply_nb[ARRAY_SIZE(mma845x_supply_names)];
 	unsigned int watermark;
 	/*
 	 * Debounce periods of the transient and the freefall/motion detectors
@@ -527,6 +549,38 @@ static int mma845x_recover(struct mma845x_data *data)
 }
 
 /*
+ * A part that lost power comes back in standby with every register at its
+ * default, and says nothing about it: SYSMOD reading standby while the cache
+ * holds the part active is the sign, and costs one transfer. Replays the cache
+ * then. Returns 1 when it did, 0 when the part kept its configuration. Caller
+ * holds data->lock.
+ */
+static int mma845x_replay_if_lost(struct mma845x_data *data)
+{
+	unsigned int sysmod, ctrl1;
+	int ret;
+
+	if (!data->powered)
+		return 0;
+	ret = regmap_read(data->regmap, MMA845X_CTRL_REG1, &ctrl1);
+	if (ret)
+		return ret;
+	if (!(ctrl1 & MMA845X_CTRL_REG1_ACTIVE))
+		return 0;
+	ret = regmap_read(data->regmap, MMA845X_SYSMOD, &sysmod);
+	if (ret)
+		return ret;
+	if (FIELD_GET(MMA845X_SYSMOD_MODE, sysmod) != MMA845X_SYSMOD_STANDBY)
+		return 0;
+
+	dev_warn(data->dev, "part lost its configuration (found in standby), restoring\n");
+	/* The FIFO starts again empty: its first batch says nothing about the clock. */
+	data->fifo_last_ts = 0;
+	ret = mma845x_resync(data);
+	return ret ?: 1;
+}
+
+/*
  * Applies register updates with the part in standby and restores the mode it
  * was in. Caller holds data->lock. On a bus error the cache gets the old
  * values back, and the next operation replays it into the part.
@@ -556,6 +610,11 @@ static int mma845x_update_config(struct mma845x_data *data,
 	}
 	if (!changed)
 		return 0;
+
+	/* Writes into a part that lost the rest of its configuration would hide that. */
+	ret = mma845x_replay_if_lost(data);
+	if (ret < 0)
+		return ret;
 
 	ret = regmap_read(data->regmap, MMA845X_CTRL_REG1, &ctrl1);
 	if (ret)
@@ -688,58 +747,82 @@ static int mma845x_read_sample(struct mma845x_data *data, __be16 axes[3])
 	return 0;
 }
 
-/*
- * A part that stops producing data while the driver believes it active has
- * most likely lost power behind the driver's back: check and replay the cache.
- * Returns 1 when it did, 0 when the part has its configuration. Caller holds
- * data->lock.
- */
-static int mma845x_replay_if_lost(struct mma845x_data *data)
+/* Caller holds data->lock. */
+static void mma845x_stall_arm(struct mma845x_data *data)
 {
-	unsigned int hw_ctrl1, cached_ctrl1;
-	int ret;
+	unsigned int dr, interval_us;
 
-	ret = regmap_read(data->regmap, MMA845X_CTRL_REG1, &cached_ctrl1);
-	if (ret)
-		return ret;
-	regcache_cache_bypass(data->regmap, true);
-	ret = regmap_read(data->regmap, MMA845X_CTRL_REG1, &hw_ctrl1);
-	regcache_cache_bypass(data->regmap, false);
-	if (ret)
-		return ret;
-	if (hw_ctrl1 == cached_ctrl1)
-		return 0;
-
-	dev_warn(data->dev, "part lost its configuration (CTRL_REG1 0x%02x, expected 0x%02x), restoring\n",
-		 hw_ctrl1, cached_ctrl1);
-	/* The FIFO starts again empty: its first batch says nothing about the clock. */
-	data->fifo_last_ts = 0;
-	ret = mma845x_resync(data);
-	return ret ?: 1;
+	if (!data->fifo_on && !data->drdy_on) {
+		cancel_delayed_work(&data->stall_check);
+		return;
+	}
+	if (mma845x_field(data, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_DR, &dr))
+		dr = ARRAY_SIZE(mma845x_odr_period_us) - 1;
+	interval_us = mma845x_odr_period_us[dr] * (data->fifo_on ? data->watermark : 1);
+	WRITE_ONCE(data->stall_timeout,
+		   msecs_to_jiffies(MMA845X_STALL_INTERVALS * interval_us / USEC_PER_MSEC +
+				    MMA845X_STALL_SLACK_MS));
+	mod_delayed_work(system_wq, &data->stall_check, data->stall_timeout);
 }
 
-/*
- * A running buffer or an armed event reads no raw value, and a part that lost
- * power raises no interrupt any more: while one of them holds the part
- * measuring, compare its CTRL_REG1 with the cache every MMA845X_WATCH_MS.
- */
-static void mma845x_watch(struct work_struct *work)
+static void mma845x_stall_work(struct work_struct *work)
 {
 	struct mma845x_data *data = container_of(to_delayed_work(work), struct mma845x_data,
-						 watch);
+						 stall_check);
+	int ret;
+
+	mutex_lock(&data->lock);
+	if (data->powered && (data->fifo_on || data->drdy_on)) {
+		ret = mma845x_recover(data);
+		if (!ret)
+			ret = mma845x_replay_if_lost(data);
+		if (ret < 0)
+			dev_dbg(data->dev, "stalled capture: check failed: %d\n", ret);
+		mma845x_stall_arm(data);
+	}
+	mutex_unlock(&data->lock);
+}
+
+static void mma845x_supply_work(struct work_struct *work)
+{
+	struct mma845x_data *data = container_of(to_delayed_work(work), struct mma845x_data,
+						 supply_check);
 	int ret = 0;
 
 	mutex_lock(&data->lock);
-	if (data->powered && (data->fifo_on || data->drdy_on || data->events_on)) {
+	if (data->powered) {
 		ret = mma845x_recover(data);
 		if (!ret)
 			ret = mma845x_replay_if_lost(data);
 	}
-	if (ret < 0)
-		dev_dbg(data->dev, "configuration check failed: %d\n", ret);
-	if (data->powered)
-		schedule_delayed_work(&data->watch, msecs_to_jiffies(MMA845X_WATCH_MS));
+	if (ret < 0 && ++data->supply_tries < MMA845X_SUPPLY_RETRIES) {
+		queue_delayed_work(system_wq, &data->supply_check,
+				   msecs_to_jiffies(MMA845X_SUPPLY_RETRY_MS));
+	} else {
+		if (ret < 0) {
+			/* Still unreachable: the next access replays everything. */
+			dev_warn(data->dev, "part unreachable after a supply fault (%d)\n", ret);
+			data->resync_needed = true;
+		}
+		data->supply_tries = 0;
+	}
 	mutex_unlock(&data->lock);
+}
+
+/* Events after which the part may have reset while the driver held it powered. */
+#define MMA845X_SUPPLY_FAULTS	(REGULATOR_EVENT_UNDER_VOLTAGE | REGULATOR_EVENT_REGULATION_OUT | \
+				 REGULATOR_EVENT_FAIL | REGULATOR_EVENT_FORCE_DISABLE)
+
+/* Called from the regulator core, which may hold the rail's lock: defer the bus. */
+static int mma845x_supply_event(struct notifier_block *nb, unsigned long event, void *unused)
+{
+	struct mma845x_supply_nb *snb = container_of(nb, struct mma845x_supply_nb, nb);
+	struct mma845x_data *data = snb->data;
+
+	if (!(event & MMA845X_SUPPLY_FAULTS))
+		return NOTIFY_DONE;
+	mod_delayed_work(system_wq, &data->supply_check, 0);
+	return NOTIFY_OK;
 }
 
 static int mma845x_read_axis(struct mma845x_data *data, const struct iio_chan_spec *chan,
@@ -977,8 +1060,12 @@ static int mma845x_set_rate_mode(struct mma845x_data *data, unsigned int dr, uns
 		{ MMA845X_FF_MT_COUNT, 0xff,
 		  mma845x_period_count(data->period_us[1], dr, mods) },
 	};
+	int ret;
 
-	return mma845x_update_config(data, updates, ARRAY_SIZE(updates));
+	ret = mma845x_update_config(data, updates, ARRAY_SIZE(updates));
+	if (!ret)
+		mma845x_stall_arm(data);
+	return ret;
 }
 
 static int mma845x_write_os_ratio(struct mma845x_data *data, int val)
@@ -1579,6 +1666,7 @@ static int mma845x_buffer_postenable(struct iio_dev *indio_dev)
 	data->fifo_on = true;
 	ret = mma845x_update_config(data, updates, ARRAY_SIZE(updates));
 	data->fifo_on = !ret;
+	mma845x_stall_arm(data);
 	mutex_unlock(&data->lock);
 	return ret;
 }
@@ -1602,6 +1690,7 @@ static int mma845x_buffer_predisable(struct iio_dev *indio_dev)
 	/* Stop draining first: after a bus error the cache, and a resync, still end it. */
 	data->fifo_on = false;
 	mma845x_force_config(data, updates, ARRAY_SIZE(updates));
+	mma845x_stall_arm(data);
 	mutex_unlock(&data->lock);
 	return 0;
 }
@@ -1738,6 +1827,7 @@ static int mma845x_drdy_set_state(struct iio_trigger *trig, bool state)
 		mma845x_force_config(data, &disable, 1);
 		ret = 0;
 	}
+	mma845x_stall_arm(data);
 	mutex_unlock(&data->lock);
 	return ret;
 }
@@ -1855,6 +1945,11 @@ static irqreturn_t mma845x_irq_thread(int irq, void *private)
 			break;
 		mma845x_handle_sources(indio_dev, src);
 		handled = true;
+		/* A capture's interrupts coming in say the part is alive. */
+		if ((src & (MMA845X_INT_FIFO | MMA845X_INT_DRDY)) &&
+		    (READ_ONCE(data->fifo_on) || READ_ONCE(data->drdy_on)))
+			mod_delayed_work(system_wq, &data->stall_check,
+					 READ_ONCE(data->stall_timeout));
 		if (!data->irq_edge)
 			break;
 	}
@@ -2166,7 +2261,8 @@ static void mma845x_power_off(void *arg)
 {
 	struct mma845x_data *data = arg;
 
-	cancel_delayed_work_sync(&data->watch);
+	cancel_delayed_work_sync(&data->stall_check);
+	cancel_delayed_work_sync(&data->supply_check);
 	if (!data->powered)
 		return;
 	regmap_clear_bits(data->regmap, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_ACTIVE);
@@ -2212,7 +2308,6 @@ static int mma845x_runtime_suspend(struct device *dev)
 	struct mma845x_data *data = iio_priv(dev_get_drvdata(dev));
 	int ret;
 
-	cancel_delayed_work_sync(&data->watch);
 	mutex_lock(&data->lock);
 	/* The supplies go off next, so a failed standby write costs nothing. */
 	ret = regmap_clear_bits(data->regmap, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_ACTIVE);
@@ -2235,7 +2330,6 @@ static int mma845x_runtime_suspend(struct device *dev)
 		data->powered = true;
 		data->resync_needed = true;
 		mutex_unlock(&data->lock);
-		schedule_delayed_work(&data->watch, msecs_to_jiffies(MMA845X_WATCH_MS));
 	}
 	return ret;
 }
@@ -2268,8 +2362,8 @@ static int mma845x_runtime_resume(struct device *dev)
 	if (!ret)
 		ret = regmap_set_bits(data->regmap, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_ACTIVE);
 	data->resync_needed = ret != 0;
+	mma845x_stall_arm(data);
 	mutex_unlock(&data->lock);
-	schedule_delayed_work(&data->watch, msecs_to_jiffies(MMA845X_WATCH_MS));
 	return 0;
 }
 
@@ -2363,7 +2457,8 @@ int mma845x_core_probe(struct device *dev, struct regmap *regmap,
 	data->chip = chip;
 	data->watermark = MMA845X_FIFO_DEPTH / 2;
 	mutex_init(&data->lock);
-	INIT_DELAYED_WORK(&data->watch, mma845x_watch);
+	INIT_DELAYED_WORK(&data->stall_check, mma845x_stall_work);
+	INIT_DELAYED_WORK(&data->supply_check, mma845x_supply_work);
 	dev_set_drvdata(dev, indio_dev);
 	mma845x_build_avail(data);
 
@@ -2381,6 +2476,16 @@ int mma845x_core_probe(struct device *dev, struct regmap *regmap,
 	ret = devm_add_action_or_reset(dev, mma845x_power_off, data);
 	if (ret)
 		return ret;
+	/* After mma845x_power_off(), so that it is gone before that cancels its work. */
+	for (i = 0; i < ARRAY_SIZE(data->supplies); i++) {
+		data->supply_nb[i].data = data;
+		data->supply_nb[i].nb.notifier_call = mma845x_supply_event;
+		ret = devm_regulator_register_notifier(data->supplies[i].consumer,
+						       &data->supply_nb[i].nb);
+		if (ret)
+			return dev_err_probe(dev, ret, "cannot watch supply %s\n",
+					     data->supplies[i].supply);
+	}
 	usleep_range(MMA845X_BOOT_US, 2 * MMA845X_BOOT_US);
 
 	ret = mma845x_check_who_am_i(data);
@@ -2431,7 +2536,6 @@ int mma845x_core_probe(struct device *dev, struct regmap *regmap,
 	ret = regmap_set_bits(regmap, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_ACTIVE);
 	if (ret)
 		return ret;
-	schedule_delayed_work(&data->watch, msecs_to_jiffies(MMA845X_WATCH_MS));
 
 	pm_runtime_set_autosuspend_delay(dev, MMA845X_AUTOSUSPEND_MS);
 	pm_runtime_use_autosuspend(dev);

@@ -1,17 +1,40 @@
 # Guest half of bench/driver/run: this driver and Debian's mma8452 on the same
-# simulated MMA8451Q, 800 Hz buffered capture and sysfs raw reads, one
-# "# result" line per configuration, counted by the chip model.
+# simulated MMA8451Q, 800 Hz buffered capture, sysfs raw reads and a quiet bus (nothing
+# open, or a motion event armed on a still board), one "# result" line per
+# configuration, counted by the chip model.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
 
 SECONDS_RUN=${SECONDS_RUN:-10}
 RAW_READS=${RAW_READS:-200}
 
-cnt() {
+QUIET_CONVERSIONS=${QUIET_CONVERSIONS:-1000}
+
+cnt() { # NAME [PART]
 	while read -r _n _v; do
 		[ "$_n" = "$1" ] && { echo "$_v"; return 0; }
-	done <"$BENCH_SIM_DEBUGFS/0/counters"
+	done <"$BENCH_SIM_DEBUGFS/${2:-0}/counters"
 	echo 0
+}
+
+# The quiet cases need a clock that runs while part 0 may be suspended: part 1 of the
+# model, a client no driver matches, set converting at 100 Hz over the bus.
+CLOCK_PART="parts=8451,8451 addrs=0x1c,0x1d client_names=mma8451,bench-clock"
+# clock_wait N: until the clock part has made N more conversions; the guard (60 s of
+# the guest's time) only ends a dead clock, which the result's rc then reports.
+clock_wait() {
+	_until=$(($(cnt samples_generated 1) + $1))
+	_guard=0
+	while [ "$(cnt samples_generated 1)" -lt "$_until" ] && [ $_guard -lt 600 ]; do
+		sleep 0.1
+		_guard=$((_guard + 1))
+	done
+}
+
+clock_start() {
+	modprobe i2c-dev 2>/dev/null
+	i2cset -y "$(sim_info 1 bus)" 0x1d 0x2a 0x19 ||
+		{ not_ok "clock part converts" "i2cset failed"; return 1; }
 }
 
 snapshot() { # PREFIX: stores the counters the benchmark needs in PREFIX_*
@@ -79,20 +102,45 @@ bench_raw() {
 		"bytes=$(($(delta bytes_read) + $(delta bytes_written))) rc=$([ $i = "$RAW_READS" ] && echo 0 || echo 1)"
 }
 
+# bench_quiet DRIVER CASE: bus transfers to part 0 while the clock part makes
+# QUIET_CONVERSIONS conversions (10 s at 100 Hz) with nothing open (idle), or with
+# a transient (motion) event armed on x and the board still (motion).
+bench_quiet() {
+	sim_set 0 noise_ug_rthz 0 0
+	if [ "$2" = motion ]; then
+		echo 8 >"$DEV/events/in_accel_mag_rising_value" &&
+			echo 1 >"$DEV/events/in_accel_x_mag_rising_en" ||
+			{ echo "# result driver=$1 mode=$2 rc=1"; return; }
+	fi
+	# long enough for a driver's autosuspend (2 s) to have happened
+	clock_wait 300
+	b_transfers=$(cnt transfers)
+	_start=$(cnt samples_generated 1)
+	clock_wait "$QUIET_CONVERSIONS"
+	a_transfers=$(cnt transfers)
+	_clock=$(($(cnt samples_generated 1) - _start))
+	[ "$2" = motion ] && echo 0 >"$DEV/events/in_accel_x_mag_rising_en"
+	echo "# result driver=$1 mode=$2 clock=$_clock transfers=$((a_transfers - b_transfers))" \
+		"rc=$([ "$_clock" -ge "$QUIET_CONVERSIONS" ] && echo 0 || echo 1)"
+}
+
 # Mainline needs the board the mainline suite gives it (tests/lib/accel.sh): supplies
 # held on, runtime PM off, probe retried past its reset race.
 for driver in ours mainline; do
 	if [ $driver = ours ]; then
-		sim_load parts=8451 || exit 1
+		sim_load $CLOCK_PART || exit 1
 		modprobe mma845x_i2c || { not_ok "ours: load" "modprobe failed"; sim_unload; continue; }
 		wait_for 5 iio_dev_by_name mma8451 || { not_ok "ours: device" "no mma8451"; continue; }
 		DEV=$(iio_dev_by_name mma8451)
 	else
-		mainline_attach 8451 || continue
+		mainline_attach 8451 $CLOCK_PART || continue
 		DEV=$MAINLINE_DEV
 	fi
 	TRIG=mma8451-dev${DEV##*iio:device}
 	ok "$driver: bound, trigger $TRIG"
+	clock_start || continue
+	bench_quiet $driver idle
+	bench_quiet $driver motion
 	bench_capture $driver trigger
 	[ $driver = ours ] && bench_capture $driver fifo
 	bench_raw $driver

@@ -1,11 +1,13 @@
-# Power lost behind the driver's back while nothing reads raw values: a running
-# buffer (FIFO and data-ready trigger) and an armed event must notice it, replay
-# the configuration (calibbias included) and go on.
+# Power lost behind the driver's back while nothing reads raw values. A running
+# buffer (FIFO and data-ready trigger) notices its interrupts stop, replays the
+# configuration (calibbias included) and goes on. With only an event armed nothing
+# polls the part: a loss nobody reports is found by the next access, and one the
+# supply reports (an under-voltage notification) at once.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/driver/common.inc
 
-plan 29
+plan 36
 
 losses_logged() { dmesg | grep -c "lost its configuration"; }
 loss_logged_after() { [ "$(losses_logged)" -gt "$1" ]; } # COUNT-BEFORE
@@ -56,15 +58,32 @@ put events/in_accel_mag_rising_value 8
 put events/in_accel_mag_rising_period 0.02
 check "event: transient x on" put events/in_accel_x_mag_rising_en 1
 check "event: 50 conversions armed" wait_samples 0 50
+# 1000 conversions at 100 Hz are 10 s of the part's clock, a poll's time many times over
+transfers=$(sim_counter 0 transfers)
+check "event: 1000 conversions armed, the board still" wait_samples 0 1000
+check_eq "event: no bus transfer while armed and still" 0 \
+	$(($(sim_counter 0 transfers) - transfers))
 logged=$(losses_logged)
 sim_set 0 power_loss 1
-check "event: the driver finds and logs the loss" wait_for 10 loss_logged_after "$logged"
+check_eq "event: an unreported loss: the next raw read is right" "$z" "$(attr in_accel_z_raw)"
+check "event: ... and that read found and logged the loss" loss_logged_after "$logged"
 check "event: 10 conversions after the replay" wait_samples 0 10
 : >"$T/trace"
 sim_set 0 orientation +X
 check "event: the transient fired after the power loss" \
 	wait_for 5 grep -q 'code=0x101010300000000' "$T/trace"
 check_eq "event: OFF_Z is back in the part" 32 "$(sim_reg 0 0x31)"
+sim_set 0 orientation +Z
+check "event: 50 conversions back at +Z" wait_samples 0 50
+logged=$(losses_logged)
+sim_set 0 power_loss 2
+check "event: a loss the supply reports is found without an access" \
+	wait_for 10 loss_logged_after "$logged"
+check "event: 10 conversions after that replay" wait_samples 0 10
+: >"$T/trace"
+sim_set 0 orientation +X
+check "event: the transient fired after the reported loss" \
+	wait_for 5 grep -q 'code=0x101010300000000' "$T/trace"
 put events/in_accel_x_mag_rising_en 0
 ev_probe_off
 sim_set 0 orientation +Z
