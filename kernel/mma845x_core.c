@@ -2270,6 +2270,23 @@ static void mma845x_power_off(void *arg)
 	regulator_bulk_disable(ARRAY_SIZE(data->supplies), data->supplies);
 }
 
+/*
+ * An armed event holds a runtime PM reference (mma845x_write_event_config());
+ * with the device gone nothing will disarm it, so give the reference back.
+ */
+static void mma845x_events_release(void *arg)
+{
+	struct mma845x_data *data = arg;
+	bool held;
+
+	mutex_lock(&data->lock);
+	held = data->events_on;
+	data->events_on = 0;
+	mutex_unlock(&data->lock);
+	if (held)
+		pm_runtime_put_noidle(data->dev);
+}
+
 static int mma845x_check_who_am_i(struct mma845x_data *data)
 {
 	unsigned int id = 0;
@@ -2284,10 +2301,13 @@ static int mma845x_check_who_am_i(struct mma845x_data *data)
 	}
 	if (ret)
 		return dev_err_probe(data->dev, ret, "cannot read WHO_AM_I\n");
+	/*
+	 * Firmware may name this part as a fallback for a newer one: trust the
+	 * compatible, and say what the part answered.
+	 */
 	if (id != data->chip->who_am_i)
-		return dev_err_probe(data->dev, -ENODEV,
-				     "WHO_AM_I is 0x%02x, but %s has 0x%02x\n",
-				     id, data->chip->name, data->chip->who_am_i);
+		dev_warn(data->dev, "WHO_AM_I is 0x%02x, not %s's 0x%02x: going on as %s\n",
+			 id, data->chip->name, data->chip->who_am_i, data->chip->name);
 	return 0;
 }
 
@@ -2324,14 +2344,24 @@ static int mma845x_runtime_suspend(struct device *dev)
 	 * so nothing done meanwhile under data->lock touches the part.
 	 */
 	ret = regulator_bulk_disable(ARRAY_SIZE(data->supplies), data->supplies);
-	if (ret) {
-		mutex_lock(&data->lock);
-		regcache_cache_only(data->regmap, false);
-		data->powered = true;
-		data->resync_needed = true;
-		mutex_unlock(&data->lock);
-	}
-	return ret;
+	if (!ret)
+		return 0;
+
+	/*
+	 * The part kept its supplies, so it goes on measuring. Any error but
+	 * -EAGAIN or -EBUSY would stay in the PM core and fail every later
+	 * resume; -EAGAIN leaves the device active for the next try.
+	 */
+	dev_warn(dev, "supplies stay on (%d): not suspended\n", ret);
+	mutex_lock(&data->lock);
+	regcache_cache_only(data->regmap, false);
+	data->powered = true;
+	data->resync_needed = true;
+	ret = mma845x_recover(data);
+	mutex_unlock(&data->lock);
+	if (ret)
+		dev_dbg(dev, "restart after the failed suspend: %d\n", ret);
+	return -EAGAIN;
 }
 
 static int mma845x_runtime_resume(struct device *dev)
@@ -2370,9 +2400,10 @@ static int mma845x_runtime_resume(struct device *dev)
 /*
  * System sleep: with an event armed and the device allowed to wake the system,
  * the part stays powered and measuring, its data interrupts masked, and its
- * line becomes a wake-up interrupt. Otherwise the interrupt is disabled (which
- * waits for a running handler) before the runtime suspend makes the regmap
- * cache-only, so that no handler meets a part without power.
+ * line becomes a wake-up interrupt. Otherwise the part is powered down as in
+ * runtime suspend. The line is left enabled, since it may be shared, and the PM
+ * core suspends device interrupts by itself: a handler that comes meanwhile
+ * finds the part unpowered and leaves the line to the others.
  */
 static int mma845x_suspend(struct device *dev)
 {
@@ -2398,10 +2429,9 @@ static int mma845x_suspend(struct device *dev)
 	if (data->wake_armed)
 		return 0;
 
-	disable_irq(data->irq);
 	ret = pm_runtime_force_suspend(dev);
-	if (ret)
-		enable_irq(data->irq);
+	/* A handler still running found the part powered: let it finish. */
+	synchronize_irq(data->irq);
 	return ret;
 }
 
@@ -2423,9 +2453,7 @@ static int mma845x_resume(struct device *dev)
 		return ret;
 	}
 
-	ret = pm_runtime_force_resume(dev);
-	enable_irq(data->irq);
-	return ret;
+	return pm_runtime_force_resume(dev);
 }
 
 /*
@@ -2543,6 +2571,9 @@ int mma845x_core_probe(struct device *dev, struct regmap *regmap,
 	if (ret)
 		return ret;
 	ret = devm_pm_runtime_enable(dev);
+	if (ret)
+		return ret;
+	ret = devm_add_action_or_reset(dev, mma845x_events_release, data);
 	if (ret)
 		return ret;
 

@@ -1,9 +1,10 @@
-# Probe: each part by its id, WHO_AM_I checked against the match, the interrupt
-# pin from interrupt-names, a part without interrupt, and a client made by hand.
+# Probe: each part by its id, a WHO_AM_I that differs from the match (warned, and
+# the match trusted, as firmware naming a fallback part expects), the interrupt pin
+# from interrupt-names, a part without interrupt, and a client made by hand.
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
-plan 36
+plan 37
 
 for part in 8451 8452 8453; do
 	drv_up mma$part parts=$part || exit 1
@@ -20,13 +21,17 @@ for part in 8451 8452 8453; do
 	drv_down
 done
 
-# the wrong part behind the matched id
+# another part behind the matched id: the 8452's 12 bits, left-justified, read
+# as the 8451's 14 give the same acceleration at the 8451's scale
 sim_load parts=8452 client_names=mma8451 || exit 1
 modprobe "$DRV_MODULE"
-# the probe has run once it has said why it refused
-check "the error names both WHO_AM_I values" \
-	wait_for 5 sh -c 'dmesg | grep -q "WHO_AM_I is 0x2a, but mma8451 has 0x1a"'
-check_fail "8452 matched as mma8451: no IIO device" iio_dev_by_name mma8451
+check "8452 matched as mma8451: an IIO device named by the match" \
+	wait_for 5 iio_dev_by_name mma8451
+DEV=$(iio_dev_by_name mma8451)
+check "the warning names both WHO_AM_I values" \
+	sh -c 'dmesg | grep -q "WHO_AM_I is 0x2a, not mma8451.s 0x1a: going on as mma8451"'
+check_range "8452 as mma8451: z reads about +1 g" 0.9 1.1 \
+	"$(awk -v r="$(attr in_accel_z_raw)" -v s="$(attr in_accel_scale)" 'BEGIN { print r * s / 9.80665 }')"
 drv_down
 
 # INT2 by interrupt-names

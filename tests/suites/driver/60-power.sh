@@ -4,7 +4,7 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
-plan 47
+plan 53
 
 for P in 8451 8452 8453; do
 	drv_up mma$P parts=$P || exit 1
@@ -51,6 +51,28 @@ for P in 8451 8452 8453; do
 	check_eq "$P: no write while active" 0 "$(violations)"
 	drv_down
 done
+
+# A supply that will not switch off: the suspend is refused for a later try (not
+# an error the PM core would keep and fail every resume with), the part goes on
+# measuring, and once the supply obeys the device suspends.
+drv_up mma8451 parts=8451 || exit 1
+sim_set 0 noise_ug_rthz 0 0
+pm=/sys/bus/i2c/devices/$(sim_info 0 client)/power
+put in_accel_z_calibbias 16
+z=$(attr in_accel_z_raw)
+sim_set 0 supply_fail_disable 1
+echo 200 >"$pm/autosuspend_delay_ms"
+attr in_accel_z_raw >/dev/null
+check "failed switch-off: the driver says so" \
+	wait_for 6 sh -c 'dmesg | grep -q "supplies stay on (-5): not suspended"'
+check "failed switch-off: the device is active, not in error" wait_for 2 grep -qx active "$pm/runtime_status"
+check_eq "failed switch-off: raw reads go on" "$z" "$(attr in_accel_z_raw)"
+sim_set 0 supply_fail_disable 0
+attr in_accel_z_raw >/dev/null
+check "the supply obeys again: the device suspends" wait_for 6 grep -qx suspended "$pm/runtime_status"
+check_eq "... and resumes with its calibbias" "$z" "$(attr in_accel_z_raw)"
+check_eq "no write while active" 0 "$(violations)"
+drv_down
 
 # registers through debugfs (regmap's dump and IIO's direct access)
 drv_up mma8451 parts=8451 || exit 1

@@ -1,11 +1,13 @@
 # System sleep through the PM core's device test mode (pm_test=devices: every
 # device is suspended and resumed, without the platform sleeping): the driver's
-# suspend cuts the supplies, and resume puts the whole configuration back.
+# suspend cuts the supplies, and resume puts the whole configuration back. The
+# line stays enabled through it (it may be shared): the driver only waits for a
+# running handler, which kprobes on disable_irq() and synchronize_irq() show.
 . /bench/tests/lib/bench.sh
 . /bench/tests/lib/accel.sh
 . /bench/tests/suites/driver/common.inc
 
-plan 11
+plan 13
 
 drv_up mma8451 parts=8451 || exit 1
 sim_set 0 noise_ug_rthz 0 0
@@ -20,7 +22,23 @@ check_eq "z is 1 g minus 40/512 g at 4 g" $((2048 - 40 * 2048 / 512)) "$z"
 enable_scan
 check "buffer running before sleep" put buffer/enable 1
 cycles=$(sim_counter 0 power_cycles)
+irq=$(sim_info 0 int1_irq)
+T=$EV_TRACE
+: >"$T/trace"
+echo 'p:mma845x_dis disable_irq irq=$arg1:u32' >>"$T/kprobe_events"
+echo 'p:mma845x_sync synchronize_irq irq=$arg1:u32' >>"$T/kprobe_events"
+echo 1 >"$T/events/kprobes/mma845x_dis/enable"
+echo 1 >"$T/events/kprobes/mma845x_sync/enable"
+echo 1 >"$T/tracing_on"
 check "system sleep ($SLEEP_MODE, device test) returns" sleep_test
+echo 0 >"$T/events/kprobes/mma845x_dis/enable"
+echo 0 >"$T/events/kprobes/mma845x_sync/enable"
+check "suspend waited for the handler: synchronize_irq($irq)" \
+	grep -q "mma845x_sync:.* irq=$irq\$" "$T/trace"
+check_fail "suspend left the line enabled: no disable_irq($irq)" \
+	grep -q "mma845x_dis:.* irq=$irq\$" "$T/trace"
+echo '-:mma845x_dis' >>"$T/kprobe_events"
+echo '-:mma845x_sync' >>"$T/kprobe_events"
 before=$(attr buffer/data_available)
 check_range "the supplies were cut during sleep" $((cycles + 1)) 1000 "$(sim_counter 0 power_cycles)"
 # Half a second at 400 Hz in the model's time; the buffer may trail the part by a

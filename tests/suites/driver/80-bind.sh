@@ -1,9 +1,10 @@
 # 50 unbind/bind cycles while the buffer captures (data-ready and FIFO in turn),
-# module removal during capture, and buffer disable during capture.
+# module removal during capture, buffer disable during capture, and an unbind with
+# an event armed, after which the rebound device must still runtime suspend.
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
-plan 10
+plan 13
 
 D=/sys/bus/i2c/drivers/mma845x
 
@@ -58,6 +59,19 @@ check "buffer enable again" sh -c "echo 1 > $DEV/buffer/enable"
 sleep 0.2
 check "buffer disable during capture" sh -c "echo 0 > $DEV/buffer/enable"
 check_range "the capture holds samples" 1 100000 "$(cat "$DEV/buffer/data_available")"
+
+# An armed event keeps the part measuring (a runtime PM reference); unbinding must
+# give that back, or the rebound device never suspends.
+pm=/sys/bus/i2c/devices/$client/power
+check "event armed before the unbind" put events/in_accel_x_mag_rising_en 1
+echo "$client" >"$D/unbind"
+echo "$client" >"$D/bind"
+wait_for 5 iio_dev_by_name mma8451
+DEV=$(iio_dev_by_name mma8451)
+check_eq "rebound: no event armed" 0 "$(attr events/in_accel_x_mag_rising_en)"
+echo 200 >"$pm/autosuspend_delay_ms"
+attr in_accel_z_raw >/dev/null
+check "rebound: the device runtime suspends" wait_for 6 grep -qx suspended "$pm/runtime_status"
 check_eq "no write while active" 0 "$(violations)"
 drv_down
 check "all unloaded" sh -c '! grep -q "^mma845x_core " /proc/modules'
