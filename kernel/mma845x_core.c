@@ -861,20 +861,14 @@ static int mma845x_read_axis(struct mma845x_data *data, const struct iio_chan_sp
 	return IIO_VAL_INT;
 }
 
-static int mma845x_read_raw(struct iio_dev *indio_dev, const struct iio_chan_spec *chan,
-			    int *val, int *val2, long mask)
+/* Caller holds data->lock. */
+static int mma845x_read_setting(struct mma845x_data *data, const struct iio_chan_spec *chan,
+				int *val, int *val2, long mask)
 {
-	struct mma845x_data *data = iio_priv(indio_dev);
 	unsigned int field, dr, mods, regval;
 	int ret;
 
 	switch (mask) {
-	case IIO_CHAN_INFO_RAW:
-		if (!iio_device_claim_direct(indio_dev))
-			return -EBUSY;
-		ret = mma845x_read_axis(data, chan, val);
-		iio_device_release_direct(indio_dev);
-		return ret;
 	case IIO_CHAN_INFO_SCALE:
 		ret = mma845x_field(data, MMA845X_XYZ_DATA_CFG, MMA845X_XYZ_DATA_CFG_FS, &field);
 		if (ret)
@@ -926,6 +920,29 @@ static int mma845x_read_raw(struct iio_dev *indio_dev, const struct iio_chan_spe
 }
 
 /*
+ * Settings come from the regmap cache, but under data->lock all the same: a
+ * replay switches the map to cache-only or bypass for a moment.
+ */
+static int mma845x_read_raw(struct iio_dev *indio_dev, const struct iio_chan_spec *chan,
+			    int *val, int *val2, long mask)
+{
+	struct mma845x_data *data = iio_priv(indio_dev);
+	int ret;
+
+	if (mask == IIO_CHAN_INFO_RAW) {
+		if (!iio_device_claim_direct(indio_dev))
+			return -EBUSY;
+		ret = mma845x_read_axis(data, chan, val);
+		iio_device_release_direct(indio_dev);
+		return ret;
+	}
+	mutex_lock(&data->lock);
+	ret = mma845x_read_setting(data, chan, val, val2, mask);
+	mutex_unlock(&data->lock);
+	return ret;
+}
+
+/*
  * Per rate, the distinct ratios the modes offer (so the list reads without
  * repeats), and per rate and mode the four cut-offs as integer + micro Hz.
  */
@@ -953,10 +970,10 @@ static void mma845x_build_avail(struct mma845x_data *data)
 	}
 }
 
-static int mma845x_read_avail(struct iio_dev *indio_dev, const struct iio_chan_spec *chan,
-			      const int **vals, int *type, int *length, long mask)
+/* Caller holds data->lock. */
+static int mma845x_avail(struct mma845x_data *data, const int **vals, int *type, int *length,
+			 long mask)
 {
-	struct mma845x_data *data = iio_priv(indio_dev);
 	unsigned int dr, mods, lnoise;
 	int ret;
 
@@ -998,6 +1015,18 @@ static int mma845x_read_avail(struct iio_dev *indio_dev, const struct iio_chan_s
 	default:
 		return -EINVAL;
 	}
+}
+
+static int mma845x_read_avail(struct iio_dev *indio_dev, const struct iio_chan_spec *chan,
+			      const int **vals, int *type, int *length, long mask)
+{
+	struct mma845x_data *data = iio_priv(indio_dev);
+	int ret;
+
+	mutex_lock(&data->lock);
+	ret = mma845x_avail(data, vals, type, length, mask);
+	mutex_unlock(&data->lock);
+	return ret;
 }
 
 static int mma845x_find_hpf_sel(struct mma845x_data *data, int val, int val2,
@@ -1360,12 +1389,10 @@ static int mma845x_write_event_config(struct iio_dev *indio_dev, const struct ii
 	return ret;
 }
 
-static int mma845x_read_event_value(struct iio_dev *indio_dev, const struct iio_chan_spec *chan,
-				    enum iio_event_type type, enum iio_event_direction dir,
-				    enum iio_event_info info, int *val, int *val2)
+/* Caller holds data->lock. */
+static int mma845x_event_value(struct mma845x_data *data, bool transient,
+			       enum iio_event_info info, int *val, int *val2)
 {
-	struct mma845x_data *data = iio_priv(indio_dev);
-	bool transient = type == IIO_EV_TYPE_MAG && dir == IIO_EV_DIR_RISING;
 	unsigned int regval, dr, mods, sel, us;
 	int ret;
 
@@ -1409,6 +1436,20 @@ static int mma845x_read_event_value(struct iio_dev *indio_dev, const struct iio_
 	default:
 		return -EINVAL;
 	}
+}
+
+static int mma845x_read_event_value(struct iio_dev *indio_dev, const struct iio_chan_spec *chan,
+				    enum iio_event_type type, enum iio_event_direction dir,
+				    enum iio_event_info info, int *val, int *val2)
+{
+	struct mma845x_data *data = iio_priv(indio_dev);
+	int ret;
+
+	mutex_lock(&data->lock);
+	ret = mma845x_event_value(data, type == IIO_EV_TYPE_MAG && dir == IIO_EV_DIR_RISING,
+				  info, val, val2);
+	mutex_unlock(&data->lock);
+	return ret;
 }
 
 static int mma845x_write_event_value_locked(struct mma845x_data *data, bool transient,
@@ -1726,6 +1767,7 @@ static irqreturn_t mma845x_trigger_handler(int irq, void *p)
 	int ret;
 
 	/* STATUS comes in the same burst and tells whether a sample was overwritten. */
+	mutex_lock(&data->lock);
 	ret = regmap_bulk_read(data->regmap, MMA845X_STATUS, buf, sizeof(buf));
 	if (ret) {
 		dev_warn_ratelimited(data->dev, "sample read failed: %d\n", ret);
@@ -1736,6 +1778,7 @@ static irqreturn_t mma845x_trigger_handler(int irq, void *p)
 		iio_push_to_buffers_with_ts(indio_dev, &data->scan, sizeof(data->scan),
 					    ts ?: iio_get_time_ns(indio_dev));
 	}
+	mutex_unlock(&data->lock);
 
 	iio_trigger_notify_done(indio_dev->trig);
 	return IRQ_HANDLED;
@@ -1869,79 +1912,82 @@ static void mma845x_handle_sources(struct iio_dev *indio_dev, unsigned int src)
 	unsigned int evsrc;
 	int ret;
 
+	/* Not under data->lock: the trigger handler takes it. */
+	if ((src & MMA845X_INT_DRDY) && READ_ONCE(data->drdy_on)) {
+		mma845x_trigger_poll_nested(data->drdy_trig);
+		src &= ~MMA845X_INT_DRDY;
+	}
+
+	mutex_lock(&data->lock);
 	if (src & MMA845X_INT_FIFO) {
-		mutex_lock(&data->lock);
 		if (data->fifo_on)
 			ret = mma845x_fifo_drain(indio_dev, MMA845X_FIFO_DEPTH);
 		else
 			ret = regmap_read(data->regmap, MMA845X_STATUS, &evsrc);
 		if (ret < 0)
 			dev_warn_ratelimited(data->dev, "FIFO read failed: %d\n", ret);
-		mutex_unlock(&data->lock);
 	}
-	if (src & MMA845X_INT_DRDY) {
-		if (data->drdy_on)
-			mma845x_trigger_poll_nested(data->drdy_trig);
-		else
-			regmap_bulk_read(data->regmap, MMA845X_OUT_X_MSB, stale,
-					 MMA845X_SAMPLE_BYTES);
+	if (src & MMA845X_INT_DRDY)
+		regmap_bulk_read(data->regmap, MMA845X_OUT_X_MSB, stale, MMA845X_SAMPLE_BYTES);
+	if ((src & MMA845X_INT_TRANS) &&
+	    !regmap_read(data->regmap, MMA845X_TRANSIENT_SRC, &evsrc))
+		mma845x_push_transient(indio_dev, evsrc, data->irq_ts);
+	if ((src & MMA845X_INT_FF_MT) && !regmap_read(data->regmap, MMA845X_FF_MT_SRC, &evsrc))
+		mma845x_push_ff_mt(indio_dev, evsrc, data->irq_ts);
+	mutex_unlock(&data->lock);
+}
+
+/*
+ * Which enabled sources the part asserts. With a single source enabled on a
+ * level line of its own, INT_SOURCE cannot say more than the line did. A shared
+ * line may have been another part's, and an edge line is read again until
+ * INT_SOURCE is clear. Caller holds data->lock.
+ */
+static int mma845x_pending_sources(struct mma845x_data *data, unsigned int *src)
+{
+	unsigned int enabled;
+	int ret;
+
+	*src = 0;
+	/* Unpowered, the part drives nothing: on a shared line it was another's. */
+	if (!data->powered)
+		return 0;
+	/*
+	 * After a failed write the part may drive a source the cache no longer
+	 * enables; only the replay can quiet a level line nobody handles.
+	 */
+	mma845x_recover(data);
+
+	ret = regmap_read(data->regmap, MMA845X_CTRL_REG4, &enabled);
+	if (ret)
+		return ret;
+	if (!data->irq_shared && !data->irq_edge &&
+	    (enabled == MMA845X_INT_DRDY || enabled == MMA845X_INT_FIFO)) {
+		*src = enabled;
+		return 0;
 	}
-	if (src & MMA845X_INT_TRANS) {
-		if (!regmap_read(data->regmap, MMA845X_TRANSIENT_SRC, &evsrc))
-			mma845x_push_transient(indio_dev, evsrc, data->irq_ts);
+	ret = regmap_read(data->regmap, MMA845X_INT_SOURCE, src);
+	if (ret) {
+		dev_warn_ratelimited(data->dev, "INT_SOURCE read failed: %d\n", ret);
+		return ret;
 	}
-	if (src & MMA845X_INT_FF_MT) {
-		if (!regmap_read(data->regmap, MMA845X_FF_MT_SRC, &evsrc))
-			mma845x_push_ff_mt(indio_dev, evsrc, data->irq_ts);
-	}
+	*src &= enabled;
+	return 0;
 }
 
 static irqreturn_t mma845x_irq_thread(int irq, void *private)
 {
 	struct iio_dev *indio_dev = private;
 	struct mma845x_data *data = iio_priv(indio_dev);
-	unsigned int enabled, src, round;
+	unsigned int src, round;
 	bool handled = false;
 	int ret;
 
-	/* Unpowered, the part drives nothing: on a shared line it was another's. */
-	if (!READ_ONCE(data->powered))
-		return IRQ_NONE;
-
-	/*
-	 * After a failed write the part may drive a source the cache no longer
-	 * enables; only the replay can quiet a level line nobody handles.
-	 */
-	if (READ_ONCE(data->resync_needed)) {
-		mutex_lock(&data->lock);
-		mma845x_recover(data);
-		mutex_unlock(&data->lock);
-	}
-
-	ret = regmap_read(data->regmap, MMA845X_CTRL_REG4, &enabled);
-	if (ret)
-		return IRQ_NONE;
-
 	for (round = 0; round < MMA845X_EDGE_ROUNDS; round++) {
-		/*
-		 * With a single source enabled on a level line of its own,
-		 * INT_SOURCE cannot say more than the line did. A shared line
-		 * may have been another part's, and an edge line is read again
-		 * until INT_SOURCE is clear.
-		 */
-		if (!data->irq_shared && !data->irq_edge &&
-		    (enabled == MMA845X_INT_DRDY || enabled == MMA845X_INT_FIFO)) {
-			src = enabled;
-		} else {
-			ret = regmap_read(data->regmap, MMA845X_INT_SOURCE, &src);
-			if (ret) {
-				dev_warn_ratelimited(data->dev, "INT_SOURCE read failed: %d\n",
-						     ret);
-				break;
-			}
-			src &= enabled;
-		}
-		if (!src)
+		mutex_lock(&data->lock);
+		ret = mma845x_pending_sources(data, &src);
+		mutex_unlock(&data->lock);
+		if (ret || !src)
 			break;
 		mma845x_handle_sources(indio_dev, src);
 		handled = true;
