@@ -2,7 +2,8 @@
 # Lints the driver on every bench kernel: a W=1 build and a sparse (C=1) build
 # must print no warning, each with the kernel's own toolchain (scripts/buildroot.sh),
 # and the checkpatch --strict of the oldest and the newest bench series must find
-# nothing in kernel/.
+# nothing in kernel/; and every commit subject since the rule must follow it
+# (scripts/commit-subjects.sh, CONTRIBUTING.md).
 # Exits non-zero on any finding. Builds go to build/lint/<kernel>/, apart from
 # the bench's own module builds.
 set -uo pipefail
@@ -79,4 +80,6 @@ for series in 6.1 7.3; do
 	done
 	[ "$clean" = 1 ] && echo "lint: checkpatch $series --strict clean on kernel/*.c kernel/*.h"
 done
+
+"$top/scripts/commit-subjects.sh" || finding "commit subjects (CONTRIBUTING.md)"
 exit $failed
