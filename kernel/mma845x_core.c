@@ -248,6 +248,8 @@ struct mma845x_data {
 	bool irq_edge;
 	/* System sleep with the events armed as a wake-up source. */
 	bool wake_armed;
+	/* The compatible's part has a FIFO, and so does the one that answered. */
+	bool has_fifo;
 	/* CTRL_REG4's data sources, masked while the system sleeps on a wake-up. */
 	unsigned int sleep_int_data;
 	/*
@@ -772,7 +774,7 @@ static void mma845x_stall_work(struct work_struct *work)
 	int ret;
 
 	mutex_lock(&data->lock);
-	if (data->powered && (data->fifo_on || data->drdy_on)) {
+	if (data->powered && !data->wake_armed && (data->fifo_on || data->drdy_on)) {
 		ret = mma845x_recover(data);
 		if (!ret)
 			ret = mma845x_replay_if_lost(data);
@@ -790,7 +792,8 @@ static void mma845x_supply_work(struct work_struct *work)
 	int ret = 0;
 
 	mutex_lock(&data->lock);
-	if (data->powered) {
+	/* During a wake-up sleep the resume checks the part instead. */
+	if (data->powered && !data->wake_armed) {
 		ret = mma845x_recover(data);
 		if (!ret)
 			ret = mma845x_replay_if_lost(data);
@@ -1218,7 +1221,9 @@ static int mma845x_get_power_mode(struct iio_dev *indio_dev, const struct iio_ch
 	unsigned int mods;
 	int ret;
 
+	mutex_lock(&data->lock);
 	ret = mma845x_field(data, MMA845X_CTRL_REG2, MMA845X_CTRL_REG2_MODS, &mods);
+	mutex_unlock(&data->lock);
 	return ret ?: mods;
 }
 
@@ -1236,7 +1241,9 @@ static ssize_t mma845x_low_noise_show(struct iio_dev *indio_dev, uintptr_t priva
 	unsigned int lnoise;
 	int ret;
 
+	mutex_lock(&data->lock);
 	ret = mma845x_field(data, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_LNOISE, &lnoise);
+	mutex_unlock(&data->lock);
 	if (ret)
 		return ret;
 	return sysfs_emit(buf, "%u\n", lnoise);
@@ -1683,7 +1690,7 @@ static int mma845x_buffer_preenable(struct iio_dev *indio_dev)
 
 	/* Without a trigger the only source of samples is the FIFO watermark interrupt. */
 	if (iio_device_get_current_mode(indio_dev) == INDIO_BUFFER_SOFTWARE &&
-	    (!data->chip->has_fifo || data->irq <= 0))
+	    (!data->has_fifo || data->irq <= 0))
 		return -EINVAL;
 	return pm_runtime_resume_and_get(data->dev);
 }
@@ -2035,7 +2042,7 @@ static int mma845x_setup_irq(struct iio_dev *indio_dev, int irq, unsigned int pi
 	int ret;
 
 	/* The cache must hold what the part keeps: no reserved bits. */
-	if (!data->chip->has_fifo)
+	if (!data->has_fifo)
 		routes &= ~MMA845X_INT_FIFO;
 
 	/* IPOL follows the active level or edge firmware gives the line. */
@@ -2316,6 +2323,10 @@ static void mma845x_power_off(void *arg)
 	regulator_bulk_disable(ARRAY_SIZE(data->supplies), data->supplies);
 }
 
+static const struct mma845x_chip_info * const mma845x_family[] = {
+	&mma8451_chip_info, &mma8452_chip_info, &mma8453_chip_info,
+};
+
 /*
  * An armed event holds a runtime PM reference (mma845x_write_event_config());
  * with the device gone nothing will disarm it, so give the reference back.
@@ -2335,7 +2346,7 @@ static void mma845x_events_release(void *arg)
 
 static int mma845x_check_who_am_i(struct mma845x_data *data)
 {
-	unsigned int id = 0;
+	unsigned int id = 0, i;
 	int ret = 0, poll;
 
 	/* Just powered: give the part its boot time before giving up on it. */
@@ -2347,13 +2358,19 @@ static int mma845x_check_who_am_i(struct mma845x_data *data)
 	}
 	if (ret)
 		return dev_err_probe(data->dev, ret, "cannot read WHO_AM_I\n");
+	data->has_fifo = data->chip->has_fifo;
+	if (id == data->chip->who_am_i)
+		return 0;
 	/*
 	 * Firmware may name this part as a fallback for a newer one: trust the
-	 * compatible, and say what the part answered.
+	 * compatible, and say what the part answered. A sibling without the
+	 * FIFO would never raise its interrupt, nor keep F_SETUP.
 	 */
-	if (id != data->chip->who_am_i)
-		dev_warn(data->dev, "WHO_AM_I is 0x%02x, not %s's 0x%02x: going on as %s\n",
-			 id, data->chip->name, data->chip->who_am_i, data->chip->name);
+	dev_warn(data->dev, "WHO_AM_I is 0x%02x, not %s's 0x%02x: going on as %s\n",
+		 id, data->chip->name, data->chip->who_am_i, data->chip->name);
+	for (i = 0; i < ARRAY_SIZE(mma845x_family); i++)
+		if (id == mma845x_family[i]->who_am_i && !mma845x_family[i]->has_fifo)
+			data->has_fifo = false;
 	return 0;
 }
 
@@ -2467,13 +2484,23 @@ static int mma845x_suspend(struct device *dev)
 		if (!ret)
 			ret = mma845x_update_one(data, MMA845X_CTRL_REG4,
 						 MMA845X_INT_FIFO | MMA845X_INT_DRDY, 0);
-		if (!ret)
+		if (!ret) {
 			ret = enable_irq_wake(data->irq);
+			/* Sleeping unpowered instead: the data sources come back with resume. */
+			if (ret)
+				mma845x_update_one(data, MMA845X_CTRL_REG4,
+						   MMA845X_INT_FIFO | MMA845X_INT_DRDY,
+						   data->sleep_int_data);
+		}
 		data->wake_armed = !ret;
 	}
 	mutex_unlock(&data->lock);
-	if (data->wake_armed)
+	if (data->wake_armed) {
+		/* The bus sleeps too: nothing may reach for it before resume checks the part. */
+		cancel_delayed_work_sync(&data->stall_check);
+		cancel_delayed_work_sync(&data->supply_check);
 		return 0;
+	}
 
 	ret = pm_runtime_force_suspend(dev);
 	/* A handler still running found the part powered: let it finish. */
@@ -2493,8 +2520,13 @@ static int mma845x_resume(struct device *dev)
 		disable_irq_wake(data->irq);
 		mutex_lock(&data->lock);
 		data->wake_armed = false;
-		ret = mma845x_update_one(data, MMA845X_CTRL_REG4,
-					 MMA845X_INT_FIFO | MMA845X_INT_DRDY, data->sleep_int_data);
+		/* A supply fault during the sleep went unchecked. */
+		ret = mma845x_replay_if_lost(data);
+		if (ret >= 0)
+			ret = mma845x_update_one(data, MMA845X_CTRL_REG4,
+						 MMA845X_INT_FIFO | MMA845X_INT_DRDY,
+						 data->sleep_int_data);
+		mma845x_stall_arm(data);
 		mutex_unlock(&data->lock);
 		return ret;
 	}
@@ -2596,7 +2628,7 @@ int mma845x_core_probe(struct device *dev, struct regmap *regmap,
 		indio_dev->num_channels = chip->num_channels_noirq;
 	}
 
-	fifo = chip->has_fifo && irq;
+	fifo = data->has_fifo && irq;
 	ret = devm_iio_triggered_buffer_setup_ext(dev, indio_dev, iio_pollfunc_store_time,
 						  mma845x_trigger_handler,
 						  IIO_BUFFER_DIRECTION_IN, &mma845x_buffer_ops,

@@ -4,7 +4,7 @@
 . /bench/tests/lib/bench.sh
 . /bench/tests/suites/driver/common.inc
 
-plan 37
+plan 38
 
 for part in 8451 8452 8453; do
 	drv_up mma$part parts=$part || exit 1
@@ -32,6 +32,8 @@ check "the warning names both WHO_AM_I values" \
 	sh -c 'dmesg | grep -q "WHO_AM_I is 0x2a, not mma8451.s 0x1a: going on as mma8451"'
 check_range "8452 as mma8451: z reads about +1 g" 0.9 1.1 \
 	"$(awk -v r="$(attr in_accel_z_raw)" -v s="$(attr in_accel_scale)" 'BEGIN { print r * s / 9.80665 }')"
+check_fail "8452 as mma8451: no FIFO offered, since the part has none" \
+	test -e "$DEV/buffer/hwfifo_enabled"
 drv_down
 
 # INT2 by interrupt-names
