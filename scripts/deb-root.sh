@@ -98,8 +98,11 @@ debroot_run() { # cache dist cmd...
 # else in DIST's packaging root; with ARCH (another architecture than the host's), the
 # helper alone, cross-built on the host. The .deb, .changes and .buildinfo files land in
 # OUT, the export is removed afterwards, and lintian must find no error or warning.
+# With DEB_NOCHECK set (non-empty), the build leaves the unit tests out
+# (DEB_BUILD_OPTIONS=nocheck, inside the packaging root too): for make check-system's
+# builds, whose unit tests make check runs.
 deb_build() { # cache dist out [arch]
-	local cache=$1 dist=$2 out=$3 arch=${4:-} top version src args=(-us -uc) run=()
+	local cache=$1 dist=$2 out=$3 arch=${4:-} top version src args=(-us -uc) run=() env=()
 	top=$DEBROOT_TOP
 	version=$(cat "$top/VERSION")
 	mkdir -p "$cache" && cache=$(cd "$cache" && pwd)
@@ -122,12 +125,15 @@ deb_build() { # cache dist out [arch]
 			run=(debroot_run "$cache" "$dist")
 		}
 	fi
+	# The packaging root's commands start from an empty environment: say it on the line.
+	[ -z "${DEB_NOCHECK:-}" ] ||
+		env=(env "DEB_BUILD_OPTIONS=${DEB_BUILD_OPTIONS:+$DEB_BUILD_OPTIONS }nocheck")
 	# A failed build must not leave the last one's packages looking new.
 	local built_arch=${arch:-$(dpkg --print-architecture)}
 	rm -f "$out"/*_"$version"_"$built_arch".{deb,changes,buildinfo}
 	[ -n "$arch" ] || rm -f "$out"/*_"$version"_all.deb
-	echo "make deb: dpkg-buildpackage ${args[*]} for $dist in $src (log: $src.log)"
-	if ! (cd "$src" && "${run[@]}" dpkg-buildpackage "${args[@]}") >"$src.log" 2>&1; then
+	echo "make deb: ${env[1]:+${env[1]} }dpkg-buildpackage ${args[*]} for $dist in $src (log: $src.log)"
+	if ! (cd "$src" && "${run[@]}" "${env[@]}" dpkg-buildpackage "${args[@]}") >"$src.log" 2>&1; then
 		tail -n 40 "$src.log" >&2
 		echo "make deb: the $dist build failed; the whole log is $src.log" >&2
 		return 1
