@@ -15,13 +15,13 @@ deb_run = bash -c '. scripts/kernels.sh && . scripts/buildroot.sh && . scripts/d
 
 .PHONY: deb deb-version-check
 
-# The packages of one release as a file target, for what installs them (check-system):
-# rebuilt when a file they are built from changes, not on every run. Built without the
-# unit tests (DEB_NOCHECK): make check runs them with the host's toolchain and, on a
-# Debian 12 host, in the Debian 13 build root; make deb still runs them in its builds.
+# The packages of one release as a file target, for what installs them (tests/system/run
+# makes build/deb/<release>/.built-<version>): rebuilt when a file they are built from
+# changes, not on every run. Built without the unit tests (DEB_NOCHECK): make check runs
+# them with the host's toolchain and, on a Debian 12 host, in the Debian 13 build root;
+# make deb still runs them in its builds.
 DEB_VERSION := $(shell cat VERSION)
 DEB_SOURCES := $(shell git ls-files --cached --others --exclude-standard -- VERSION debian kernel userspace dist 2>/dev/null)
-deb_stamp = build/deb/$(1)/.built-$(DEB_VERSION)
 build/deb/%/.built-$(DEB_VERSION): $(DEB_SOURCES) | need-deps deb-version-check
 	DEB_NOCHECK=1 $(deb_run) deb_build $(CACHE) $* build/deb/$*
 	touch $@

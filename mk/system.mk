@@ -1,10 +1,11 @@
 # The full-system bench (tests/system/): Debian 12 and 13 systems under systemd, udev
 # and iiod, each booted several times from one disk image, the project installed from
-# its packages (built here when they are older than their sources). Slower than
+# its packages (tests/system/run has make build each release's, when they are older
+# than their sources, beside that release's root filesystem). Slower than
 # `make check`, so apart.
 .PHONY: check-system system-figures
 
-check-system: need-deps userspace $(call deb_stamp,bookworm) $(call deb_stamp,trixie)
+check-system: need-deps userspace deb-version-check
 	tests/system/run
 
 # Copies the figures of the last check-system run into Documentation/production-line.md.
