@@ -260,9 +260,15 @@ wait_for() {
 }
 
 # The kernel log since this scenario sourced the library must carry no sign of trouble.
+# Without the start mark (the ring buffer wrapped, or someone cleared it) nothing says
+# what the scenario logged, so that fails too.
 dmesg_clean() {
 	local _out
 	_out=/tmp/.bench_dmesg.$$
+	if ! dmesg | grep -qF "$BENCH_DMESG_MARK"; then
+		not_ok "$1" "the kernel log no longer holds the scenario's start mark"
+		return 1
+	fi
 	dmesg | awk -v mark="$BENCH_DMESG_MARK" 'index($0, mark) { n = NR; lines = "" ; next }
 		n { lines = lines $0 "\n" } END { printf "%s", lines }' |
 		grep -E 'WARNING|BUG|Oops|Call Trace|general protection|Unable to handle' >"$_out"
