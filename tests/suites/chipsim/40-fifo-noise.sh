@@ -80,6 +80,8 @@ watermark_then_stop() {
 		n=$(($(sim_reg 0 0x00) & 63))
 		[ "$n" -ge 32 ] || return 0
 	done
+	echo "# every try found the FIFO full before the stop" >&2
+	return 1
 }
 check "at 12.5 Hz the watermark (20) raises SRC_FIFO" watermark_then_stop
 check_range "stopped between the watermark and full" 20 31 "$n"
@@ -108,6 +110,7 @@ hpf_ratio() { # CTRL1 CTRL2 SEL
 		[ "$_held" -gt 29 ] || break
 		echo "# hpf: try $_try: the FIFO held $_held samples at the step" >&2
 	done
+	[ "$_held" -le 29 ] || { echo "# hpf: every try stepped too late" >&2; return 1; }
 	wait_for 5 fifo_full || { echo "# hpf: the FIFO holds $(fcnt) after 5 s" >&2; return 1; }
 	wr $A 0x2a 0
 	_z=$(drain 32)

@@ -117,6 +117,8 @@ freefall_early() {
 		ff_seen=$(($(c samples_generated) - _ff0))
 		[ "$ff_seen" -ge 250 ] || return 0
 	done
+	echo "# every try read after the debounce had run out" >&2
+	return 1
 }
 check "30 samples into the debounce" freefall_early
 check "freefall needs 250 samples of debounce: nothing after $ff_seen" \
