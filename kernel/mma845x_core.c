@@ -749,6 +749,15 @@ static int mma845x_read_sample(struct mma845x_data *data, __be16 axes[3])
 	return 0;
 }
 
+/* A pending replay first, then the check for a lost part. Caller holds data->lock. */
+static int mma845x_check_part(struct mma845x_data *data)
+{
+	int ret;
+
+	ret = mma845x_recover(data);
+	return ret ?: mma845x_replay_if_lost(data);
+}
+
 /* Caller holds data->lock. */
 static void mma845x_stall_arm(struct mma845x_data *data)
 {
@@ -775,9 +784,7 @@ static void mma845x_stall_work(struct work_struct *work)
 
 	mutex_lock(&data->lock);
 	if (data->powered && !data->wake_armed && (data->fifo_on || data->drdy_on)) {
-		ret = mma845x_recover(data);
-		if (!ret)
-			ret = mma845x_replay_if_lost(data);
+		ret = mma845x_check_part(data);
 		if (ret < 0)
 			dev_dbg(data->dev, "stalled capture: check failed: %d\n", ret);
 		mma845x_stall_arm(data);
@@ -793,11 +800,8 @@ static void mma845x_supply_work(struct work_struct *work)
 
 	mutex_lock(&data->lock);
 	/* During a wake-up sleep the resume checks the part instead. */
-	if (data->powered && !data->wake_armed) {
-		ret = mma845x_recover(data);
-		if (!ret)
-			ret = mma845x_replay_if_lost(data);
-	}
+	if (data->powered && !data->wake_armed)
+		ret = mma845x_check_part(data);
 	if (ret < 0 && ++data->supply_tries < MMA845X_SUPPLY_RETRIES) {
 		queue_delayed_work(system_wq, &data->supply_check,
 				   msecs_to_jiffies(MMA845X_SUPPLY_RETRY_MS));
@@ -1092,12 +1096,8 @@ static int mma845x_set_rate_mode(struct mma845x_data *data, unsigned int dr, uns
 		{ MMA845X_FF_MT_COUNT, 0xff,
 		  mma845x_period_count(data->period_us[1], dr, mods) },
 	};
-	int ret;
 
-	ret = mma845x_update_config(data, updates, ARRAY_SIZE(updates));
-	if (!ret)
-		mma845x_stall_arm(data);
-	return ret;
+	return mma845x_update_config(data, updates, ARRAY_SIZE(updates));
 }
 
 static int mma845x_write_os_ratio(struct mma845x_data *data, int val)
@@ -2310,12 +2310,18 @@ EXPORT_SYMBOL_NS_GPL(mma8453_chip_info, MMA845X_NS);
 
 /* Power */
 
+/* Not under data->lock: both works take it. */
+static void mma845x_cancel_checks(struct mma845x_data *data)
+{
+	cancel_delayed_work_sync(&data->stall_check);
+	cancel_delayed_work_sync(&data->supply_check);
+}
+
 static void mma845x_power_off(void *arg)
 {
 	struct mma845x_data *data = arg;
 
-	cancel_delayed_work_sync(&data->stall_check);
-	cancel_delayed_work_sync(&data->supply_check);
+	mma845x_cancel_checks(data);
 	if (!data->powered)
 		return;
 	regmap_clear_bits(data->regmap, MMA845X_CTRL_REG1, MMA845X_CTRL_REG1_ACTIVE);
@@ -2497,8 +2503,7 @@ static int mma845x_suspend(struct device *dev)
 	mutex_unlock(&data->lock);
 	if (data->wake_armed) {
 		/* The bus sleeps too: nothing may reach for it before resume checks the part. */
-		cancel_delayed_work_sync(&data->stall_check);
-		cancel_delayed_work_sync(&data->supply_check);
+		mma845x_cancel_checks(data);
 		return 0;
 	}
 
