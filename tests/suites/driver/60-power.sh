@@ -42,13 +42,12 @@ for P in 8451 8452 8453; do
 
 	# power lost while the driver thinks the part is measuring
 	wake
-	losses=$(dmesg | grep -c "lost its configuration")
+	losses=$(losses_logged)
 	sim_set 0 power_loss 1
 	check_eq "$P: the model lost OFF_Z" 0 "$(sim_reg 0 0x31)"
 	check_eq "$P: the first read after the loss is right" "$z_cal" "$(attr in_accel_z_raw)"
 	check_eq "$P: every configuration register restored after the power loss" "$configured" "$(cfg_regs)"
-	check_eq "$P: the loss was logged, once" $((losses + 1)) \
-		"$(dmesg | grep -c "lost its configuration")"
+	check_eq "$P: the loss was logged, once" $((losses + 1)) "$(losses_logged)"
 	check_eq "$P: calibbias still reads 30" 30 "$(attr in_accel_z_calibbias)"
 	check_eq "$P: no write while active" 0 "$(violations)"
 	drv_down

@@ -9,7 +9,6 @@
 
 plan 36
 
-losses_logged() { dmesg | grep -c "lost its configuration"; }
 loss_logged_after() { [ "$(losses_logged)" -gt "$1" ]; } # COUNT-BEFORE
 
 drv_up mma8451 parts=8451 || exit 1

@@ -25,20 +25,17 @@ cycles=$(sim_counter 0 power_cycles)
 irq=$(sim_info 0 int1_irq)
 T=$EV_TRACE
 : >"$T/trace"
-echo 'p:mma845x_dis disable_irq irq=$arg1:u32' >>"$T/kprobe_events"
-echo 'p:mma845x_sync synchronize_irq irq=$arg1:u32' >>"$T/kprobe_events"
-echo 1 >"$T/events/kprobes/mma845x_dis/enable"
-echo 1 >"$T/events/kprobes/mma845x_sync/enable"
-echo 1 >"$T/tracing_on"
+kprobe_on mma845x_dis 'disable_irq irq=$arg1:u32'
+kprobe_on mma845x_sync 'synchronize_irq irq=$arg1:u32'
 check "system sleep ($SLEEP_MODE, device test) returns" sleep_test
-echo 0 >"$T/events/kprobes/mma845x_dis/enable"
-echo 0 >"$T/events/kprobes/mma845x_sync/enable"
+kprobe_stop mma845x_dis
+kprobe_stop mma845x_sync
 check "suspend waited for the handler: synchronize_irq($irq)" \
 	grep -q "mma845x_sync:.* irq=$irq\$" "$T/trace"
 check_fail "suspend left the line enabled: no disable_irq($irq)" \
 	grep -q "mma845x_dis:.* irq=$irq\$" "$T/trace"
-echo '-:mma845x_dis' >>"$T/kprobe_events"
-echo '-:mma845x_sync' >>"$T/kprobe_events"
+kprobe_off mma845x_dis
+kprobe_off mma845x_sync
 before=$(attr buffer/data_available)
 check_range "the supplies were cut during sleep" $((cycles + 1)) 1000 "$(sim_counter 0 power_cycles)"
 # Half a second at 400 Hz in the model's time; the buffer may trail the part by a

@@ -201,15 +201,25 @@ buffer_source() {
 # kprobe on iio_push_event (in industrialio, loaded with the driver) records every
 # event code the driver pushes in the trace buffer, as code=0x...
 EV_TRACE=/sys/kernel/debug/tracing
-ev_probe_on() {
-	echo 'p:mma845x_ev iio_push_event code=$arg2:x64' >>"$EV_TRACE/kprobe_events" &&
-		echo 1 >"$EV_TRACE/events/kprobes/mma845x_ev/enable" &&
+ev_probe_on() { kprobe_on mma845x_ev 'iio_push_event code=$arg2:x64'; }
+ev_probe_off() { kprobe_off mma845x_ev; }
+
+# kprobe_on NAME 'SYMBOL FETCHARGS': a kprobe event recording into the trace buffer;
+# kprobe_stop NAME stops its recording, and kprobe_off NAME stops and removes it. The
+# trace prints a removed event's records no more, so read them before kprobe_off.
+kprobe_on() {
+	echo "p:$1 $2" >>"$EV_TRACE/kprobe_events" &&
+		echo 1 >"$EV_TRACE/events/kprobes/$1/enable" &&
 		echo 1 >"$EV_TRACE/tracing_on"
 }
-ev_probe_off() {
-	echo 0 >"$EV_TRACE/events/kprobes/mma845x_ev/enable"
-	echo '-:mma845x_ev' >>"$EV_TRACE/kprobe_events"
+kprobe_stop() { echo 0 >"$EV_TRACE/events/kprobes/$1/enable"; }
+kprobe_off() {
+	kprobe_stop "$1"
+	echo "-:$1" >>"$EV_TRACE/kprobe_events"
 }
+
+# losses_logged: how many times the kernel log says the driver found a lost part.
+losses_logged() { dmesg | grep -c "lost its configuration"; }
 
 # sleep_test: one system sleep through the PM core's device test mode (pm_test=devices:
 # every device is suspended and resumed, the platform does not sleep), in SLEEP_MODE.
